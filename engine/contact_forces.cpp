@@ -57,9 +57,10 @@ void Simulation::pair_forces(double history_dt) {
     const NormalContact normal = hertz_normal(overlap, vn, r_eff, m_eff, c, pull);
     ContactHistory& h = pair_history_[k];
     const Vec3 ft = tangential_history_force(h.shear_m, n, vt, history_dt, normal.force_n,
-                                             normal.contact_radius_m, normal.damping_n_s_m, c);
-    const Vec3 roll = Rolling::compute(h.rolling_torque_n_m, n, we[i] - we[j], history_dt,
-                                       normal.force_n, normal.stiffness_n_m, r_eff, c);
+                                             normal.contact_radius_m, normal.damping_n_s_m, c,
+                                             settings_.tangential_coulomb, settings_.history_frame);
+    const Vec3 roll = Rolling::compute(h.rolling_torque_n_m, n, we[i] - we[j], history_dt, normal, r_eff, c,
+                                       settings_.history_frame);
     const Vec3 n_cross_ft = n.cross(ft);
     double force_normal_n = normal.force_n;
     if (c.cohesion_energy_density_j_m3 > 0.0)
@@ -118,9 +119,10 @@ void Simulation::wall_forces(double history_dt) {
     const NormalContact normal = hertz_normal(overlap, vn, r[i], m[i], c, pull);
     ContactHistory& h = wall_history_[k];
     const Vec3 ft = tangential_history_force(h.shear_m, n, vt, history_dt, normal.force_n,
-                                             normal.contact_radius_m, normal.damping_n_s_m, c);
-    const Vec3 roll = Rolling::compute(h.rolling_torque_n_m, n, we[i], history_dt,
-                                       normal.force_n, normal.stiffness_n_m, r[i], c);
+                                             normal.contact_radius_m, normal.damping_n_s_m, c,
+                                             settings_.tangential_coulomb, settings_.history_frame);
+    const Vec3 roll = Rolling::compute(h.rolling_torque_n_m, n, we[i], history_dt, normal, r[i], c,
+                                       settings_.history_frame);
     double force_normal_n = normal.force_n;
     if (c.cohesion_energy_density_j_m3 > 0.0)
       force_normal_n -= sjkr_cohesion_force_n(c.cohesion_energy_density_j_m3, plane_intersection_area_m2(dist, r[i]));
@@ -197,6 +199,10 @@ void Simulation::compute_forces(double history_dt, double half_kick_dt_s) {
     case RollingModel::cdt:
       pair_forces<RollingCdt>(history_dt);
       wall_forces<RollingCdt>(history_dt);
+      break;
+    case RollingModel::epsd:
+      pair_forces<RollingEpsd>(history_dt);
+      wall_forces<RollingEpsd>(history_dt);
       break;
     case RollingModel::epsd2:
       pair_forces<RollingEpsd2>(history_dt);

@@ -9,7 +9,8 @@
 // Standard velocity Verlet evaluates the velocity-dependent forces (damping, the tangential
 // spring increment) with v(t+dt/2), half a step behind the positions; with static friction and
 // size ratios above ~3 that lag makes small grains stick unphysically (Vyas et al.). The
-// standard scheme is kept as an option so tests can show the difference.
+// standard scheme is kept as an option so tests can show the difference, and because it is
+// what LIGGGHTS 3.8's fix nve/sphere does (job spec run.integrator = "velocity_verlet").
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -38,6 +39,10 @@ struct SimulationSettings {
   int sort_every_rebuilds = 16;    // spatial sort of moving particles every N list rebuilds; 0: never
   RollingModel rolling_model = RollingModel::none;
   DampingModel damping_model = DampingModel::exact_no_pull;
+  // The tangential Coulomb test and how stored springs follow a turning contact
+  // (contact/tangential_history.hpp); uniform for the whole simulation.
+  CoulombTest tangential_coulomb = CoulombTest::spring_and_dashpot;
+  HistoryFrame history_frame = HistoryFrame::rotate;
   Integrator integrator = Integrator::synchronized_verlet;
   AirDrag air_drag;  // quadratic drag in still air; off (density 0) by default
   // Loops over fewer items run on the calling thread: below this an OpenMP fork/join costs more

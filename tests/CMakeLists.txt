@@ -5,6 +5,7 @@ add_executable(scree_engine_tests
   validation/friction_rolling_test.cpp
   validation/size_ratio_test.cpp
   validation/cohesion_drag_test.cpp
+  validation/contact_options_test.cpp
   engine/neighbor_list_test.cpp
   engine/simulation_test.cpp
 )

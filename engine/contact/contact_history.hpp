@@ -12,7 +12,7 @@ namespace scree {
 
 struct ContactHistory {
   Vec3 shear_m = Vec3::Zero();               // stored tangential spring displacement
-  Vec3 rolling_torque_n_m = Vec3::Zero();    // stored epsd2 rolling spring torque
+  Vec3 rolling_torque_n_m = Vec3::Zero();    // stored epsd / epsd2 rolling spring torque
 };
 
 struct ContactKey {

@@ -49,7 +49,7 @@ double hertz_restitution_for(double eta, bool allow_pull) {
 
 double hertz_damping_factor(double e, DampingModel model) {
   if (e >= 1.0) return 0.0;
-  if (model == DampingModel::liggghts) {
+  if (model == DampingModel::liggghts || model == DampingModel::liggghts_no_pull) {
     const double log_e = std::log(e);
     const double beta = log_e / std::sqrt(log_e * log_e + std::numbers::pi * std::numbers::pi);
     return 2.0 * std::sqrt(5.0 / 6.0) * std::abs(beta);

@@ -8,10 +8,13 @@
 // so the restitution depends on eta alone, not on speed, size or stiffness (Tsuji et al. 1992,
 // Powder Technol. 71:239). Two ways to choose eta:
 //  - liggghts: eta = 2 sqrt(5/6) |beta|, beta = ln e / sqrt(ln^2 e + pi^2) (LIGGGHTS 3.8
-//    pair_gran hertz documentation; Antypov & Elliott 2011, EPL 94:50004). This meets e exactly
-//    only for the linear spring; with Hertz and an attractive tail it is close, and when the
-//    contact may not pull (force clamped at zero) the achieved e is too high (Thornton et al.
-//    2013, Powder Technol. 233:30, sec. 3).
+//    pair_gran hertz documentation; normal_model_hertz.h: gamman = -2 sqrtFiveOverSix betaeff
+//    sqrt(Sn meff); Antypov & Elliott 2011, EPL 94:50004). This meets e exactly only for the
+//    linear spring; with Hertz and an attractive tail it is close, and when the contact may not
+//    pull (force clamped at zero) the achieved e is too high (Thornton et al. 2013, Powder
+//    Technol. 233:30, sec. 3).
+//  - liggghts_no_pull: the same eta with the force clamped at >= 0, as LIGGGHTS's
+//    "model hertz limitForce on" (normal_model_hertz.h: if (limitForce && Fn < 0) Fn = 0).
 //  - exact (default): eta solves the reduced equation above so that the achieved restitution
 //    equals the target, with or without the attractive tail, to about 1e-4.
 namespace scree {
@@ -20,9 +23,12 @@ enum class DampingModel {
   exact_no_pull,  // force clamped at >= 0 (no attraction); eta tuned to meet e exactly
   exact_pull,     // attractive damping force allowed near separation; eta tuned to meet e
   liggghts,       // LIGGGHTS's closed form, attractive force allowed (as LIGGGHTS does)
+  liggghts_no_pull,  // LIGGGHTS's closed form, force clamped at >= 0 (LIGGGHTS limitForce on)
 };
 
-inline bool allows_pull(DampingModel m) { return m != DampingModel::exact_no_pull; }
+inline bool allows_pull(DampingModel m) {
+  return m != DampingModel::exact_no_pull && m != DampingModel::liggghts_no_pull;
+}
 
 // eta for restitution e in (0, 1] under the given model (e = 1 gives 0).
 double hertz_damping_factor(double restitution, DampingModel model);

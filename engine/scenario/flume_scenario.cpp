@@ -10,6 +10,7 @@ namespace scree {
 
 RollingModel rolling_model_from(const std::string& name) {
   if (name == "cdt") return RollingModel::cdt;
+  if (name == "epsd") return RollingModel::epsd;
   if (name == "epsd2") return RollingModel::epsd2;
   return RollingModel::none;
 }
@@ -17,7 +18,20 @@ RollingModel rolling_model_from(const std::string& name) {
 DampingModel damping_model_from(const std::string& name) {
   if (name == "exact_pull") return DampingModel::exact_pull;
   if (name == "liggghts") return DampingModel::liggghts;
+  if (name == "liggghts_no_pull") return DampingModel::liggghts_no_pull;
   return DampingModel::exact_no_pull;
+}
+
+CoulombTest coulomb_test_from(const std::string& name) {
+  return name == "spring_only" ? CoulombTest::spring_only : CoulombTest::spring_and_dashpot;
+}
+
+HistoryFrame history_frame_from(const std::string& name) {
+  return name == "liggghts" ? HistoryFrame::liggghts : HistoryFrame::rotate;
+}
+
+Integrator integrator_from(const std::string& name) {
+  return name == "velocity_verlet" ? Integrator::standard_verlet : Integrator::synchronized_verlet;
 }
 
 namespace {
@@ -97,6 +111,9 @@ FlumeScenario build_flume_scenario(const JobSpec& spec, std::size_t parallel_min
   settings.time_step_s = spec.run.time_step_s;
   settings.rolling_model = rolling_model_from(spec.contact.rolling_model);
   settings.damping_model = damping_model_from(spec.contact.damping);
+  settings.tangential_coulomb = coulomb_test_from(spec.contact.tangential_coulomb);
+  settings.history_frame = history_frame_from(spec.contact.history_projection);
+  settings.integrator = integrator_from(spec.run.integrator);
   settings.air_drag = {spec.air.density_kg_m3, spec.air.drag_coefficient};
   if (parallel_min_items > 0) settings.parallel_min_items = parallel_min_items;
 

@@ -23,6 +23,9 @@ struct FlumeScenario {
 // Material ids: species k uses material k; the base uses species_count, walls species_count + 1.
 RollingModel rolling_model_from(const std::string& name);
 DampingModel damping_model_from(const std::string& name);
+CoulombTest coulomb_test_from(const std::string& name);
+HistoryFrame history_frame_from(const std::string& name);
+Integrator integrator_from(const std::string& name);
 
 // Builds everything from a validated spec (throws InvalidInput if the geometry or a species
 // cannot be built, with pointers into the spec). With `particles`, those (moving and fixed, e.g.

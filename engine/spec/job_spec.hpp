@@ -86,9 +86,15 @@ struct InteractionSpec {
 };
 
 struct ContactSpec {
-  std::string rolling_model = "epsd2";  // "none" | "cdt" | "epsd2"
-  // "exact_no_pull" (default) | "exact_pull" | "liggghts"; see contact/restitution_damping.hpp
+  // "none" | "cdt" | "epsd" | "epsd2"; see contact/rolling_resistance.hpp
+  std::string rolling_model = "epsd2";
+  // "exact_no_pull" (default) | "exact_pull" | "liggghts" | "liggghts_no_pull";
+  // see contact/restitution_damping.hpp
   std::string damping = "exact_no_pull";
+  // "spring_and_dashpot" (default) | "spring_only"; see contact/tangential_history.hpp
+  std::string tangential_coulomb = "spring_and_dashpot";
+  // "keep_length" (default) | "liggghts"; see contact/tangential_history.hpp
+  std::string history_projection = "keep_length";
   InteractionSpec flow_flow{0.5, 0.2, 0.2};
   InteractionSpec flow_base{0.18, 0.2, 0.2};
   InteractionSpec flow_wall{0.18, 0.2, 0.2};
@@ -111,6 +117,8 @@ struct RunSpec {
   double output_interval_s = 0.05;
   double settle_max_time_s = 3.0;  // limit of the settling phase in the closed tank
   AtRestSpec at_rest;
+  // "synchronized_verlet" (default) | "velocity_verlet" (LIGGGHTS fix nve/sphere); simulation.hpp
+  std::string integrator = "synchronized_verlet";
 
   bool operator==(const RunSpec&) const = default;
 };

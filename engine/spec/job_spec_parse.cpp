@@ -38,8 +38,10 @@ void parse_interaction(const nlohmann::json* value, const std::string& pointer, 
 void parse_contact(const nlohmann::json* value, ContactSpec& contact, FieldErrors& errors) {
   ObjectReader r(value, "/contact", errors);
   if (!r.usable()) return;
-  r.choice("rolling_model", contact.rolling_model, {"none", "cdt", "epsd2"});
-  r.choice("damping", contact.damping, {"exact_no_pull", "exact_pull", "liggghts"});
+  r.choice("rolling_model", contact.rolling_model, {"none", "cdt", "epsd", "epsd2"});
+  r.choice("damping", contact.damping, {"exact_no_pull", "exact_pull", "liggghts", "liggghts_no_pull"});
+  r.choice("tangential_coulomb", contact.tangential_coulomb, {"spring_and_dashpot", "spring_only"});
+  r.choice("history_projection", contact.history_projection, {"keep_length", "liggghts"});
   parse_interaction(r.child("flow_flow"), r.pointer_to("flow_flow"), contact.flow_flow, errors);
   parse_interaction(r.child("flow_base"), r.pointer_to("flow_base"), contact.flow_base, errors);
   parse_interaction(r.child("flow_wall"), r.pointer_to("flow_wall"), contact.flow_wall, errors);
@@ -67,6 +69,7 @@ void parse_run(const nlohmann::json* value, RunSpec& run, FieldErrors& errors) {
   }
   r.number("settle_max_time_s", run.settle_max_time_s, Bounds::non_negative());
   parse_at_rest(r.child("at_rest"), r.pointer_to("at_rest"), run.at_rest, errors);
+  r.choice("integrator", run.integrator, {"synchronized_verlet", "velocity_verlet"});
   r.finish();
 }
 

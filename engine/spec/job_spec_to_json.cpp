@@ -59,7 +59,8 @@ json run_json(const RunSpec& r) {
           {"at_rest",
            {{"max_speed_m_s", r.at_rest.max_speed_m_s},
             {"hold_s", r.at_rest.hold_s},
-            {"min_time_s", r.at_rest.min_time_s}}}};
+            {"min_time_s", r.at_rest.min_time_s}}},
+          {"integrator", r.integrator}};
 }
 
 }  // namespace
@@ -74,6 +75,8 @@ nlohmann::json to_json(const JobSpec& spec) {
           {"contact",
            {{"rolling_model", spec.contact.rolling_model},
             {"damping", spec.contact.damping},
+            {"tangential_coulomb", spec.contact.tangential_coulomb},
+            {"history_projection", spec.contact.history_projection},
             {"flow_flow", interaction_json(spec.contact.flow_flow)},
             {"flow_base", interaction_json(spec.contact.flow_base)},
             {"flow_wall", interaction_json(spec.contact.flow_wall)}}},

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "scenario/flume_scenario.hpp"
 #include "scenario/run_flume_job.hpp"
 #include "spec/job_spec_json.hpp"
 
@@ -34,6 +35,28 @@ JobSpec tiny_spec(std::uint64_t seed = 3) {
 nlohmann::json without_timing(nlohmann::json doc) {
   for (const char* key : {"wall_s", "particle_steps_per_s", "threads"}) doc["stats"].erase(key);
   return doc;
+}
+
+TEST(FlumeScenario, ContactOptionsOfTheSpecReachTheSimulation) {
+  // The LIGGGHTS-compatible choices (docs/physics.md) as a user writes them in the job spec.
+  JobSpec spec = tiny_spec();
+  const FlumeScenario defaults = build_flume_scenario(spec);
+  EXPECT_EQ(defaults.simulation.settings().rolling_model, RollingModel::epsd2);
+  EXPECT_EQ(defaults.simulation.settings().damping_model, DampingModel::exact_no_pull);
+  EXPECT_EQ(defaults.simulation.settings().tangential_coulomb, CoulombTest::spring_and_dashpot);
+  EXPECT_EQ(defaults.simulation.settings().history_frame, HistoryFrame::rotate);
+  EXPECT_EQ(defaults.simulation.settings().integrator, Integrator::synchronized_verlet);
+  spec.contact.rolling_model = "epsd";
+  spec.contact.damping = "liggghts_no_pull";
+  spec.contact.tangential_coulomb = "spring_only";
+  spec.contact.history_projection = "liggghts";
+  spec.run.integrator = "velocity_verlet";
+  const FlumeScenario liggghts = build_flume_scenario(spec);
+  EXPECT_EQ(liggghts.simulation.settings().rolling_model, RollingModel::epsd);
+  EXPECT_EQ(liggghts.simulation.settings().damping_model, DampingModel::liggghts_no_pull);
+  EXPECT_EQ(liggghts.simulation.settings().tangential_coulomb, CoulombTest::spring_only);
+  EXPECT_EQ(liggghts.simulation.settings().history_frame, HistoryFrame::liggghts);
+  EXPECT_EQ(liggghts.simulation.settings().integrator, Integrator::standard_verlet);
 }
 
 TEST(FlumeRun, MassIsConservedAndCurvesAreWellFormed) {

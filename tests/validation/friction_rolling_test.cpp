@@ -4,7 +4,9 @@
 //  - a sphere on an incline rolls without slip, a = (5/7) g sin(theta), iff tan(theta) <= (7/2) mu,
 //    and slides with a = g (sin(theta) - mu cos(theta)) otherwise;
 //  - rolling resistance mu_r decelerates a rolling sphere at (5/7) mu_r g, so it stops after
-//    7 v0^2 / (10 mu_r g); with epsd2 a sphere stays at rest on a slope iff tan(theta) <= mu_r.
+//    7 v0^2 / (10 mu_r g); with epsd or epsd2 a sphere stays at rest on a slope iff
+//    tan(theta) <= mu_r (the spring's cap mu_r R |F_n| balances m g sin(theta) R with
+//    F_n = m g cos(theta)); epsd2's spring is ~14x stiffer than epsd's, the cap the same.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -136,6 +138,7 @@ TEST(RollingResistance, StopsRollingSphereAtPredictedDistance) {
   const double mu_r = 0.1, v0 = 0.5;
   const double expected = 7.0 * v0 * v0 / (10.0 * mu_r * kG);
   EXPECT_NEAR(rolling_stop_distance(RollingModel::cdt, mu_r, v0) / expected, 1.0, 0.02);
+  EXPECT_NEAR(rolling_stop_distance(RollingModel::epsd, mu_r, v0) / expected, 1.0, 0.02);
   EXPECT_NEAR(rolling_stop_distance(RollingModel::epsd2, mu_r, v0) / expected, 1.0, 0.02);
   // Without rolling resistance it keeps rolling well past that distance.
   EXPECT_GT(rolling_stop_distance(RollingModel::none, mu_r, v0), 1.4 * expected);
@@ -143,11 +146,13 @@ TEST(RollingResistance, StopsRollingSphereAtPredictedDistance) {
 
 TEST(RollingResistance, Epsd2HoldsSphereOnSlopeIffTanThetaBelowMuR) {
   const double mu_r = 0.2, mu = 0.8;
-  double speed = 0.0;
-  incline_acceleration(std::atan(0.8 * mu_r), mu, RollingModel::epsd2, mu_r, 0.5, &speed);
-  EXPECT_LT(std::abs(speed), 1e-3) << "rests below tan(theta) = mu_r";
-  incline_acceleration(std::atan(1.3 * mu_r), mu, RollingModel::epsd2, mu_r, 0.5, &speed);
-  EXPECT_GT(speed, 0.1) << "rolls above tan(theta) = mu_r";
+  for (RollingModel model : {RollingModel::epsd, RollingModel::epsd2}) {
+    double speed = 0.0;
+    incline_acceleration(std::atan(0.8 * mu_r), mu, model, mu_r, 0.5, &speed);
+    EXPECT_LT(std::abs(speed), 1e-3) << "rests below tan(theta) = mu_r, model " << static_cast<int>(model);
+    incline_acceleration(std::atan(1.3 * mu_r), mu, model, mu_r, 0.5, &speed);
+    EXPECT_GT(speed, 0.1) << "rolls above tan(theta) = mu_r, model " << static_cast<int>(model);
+  }
 }
 
 }  // namespace

@@ -175,5 +175,23 @@ TEST(DampedImpact, LiggghtsClosedFormMissesTargetWithoutPullButExactModelMeetsIt
   EXPECT_NEAR(hertz_restitution_for(hertz_damping_factor(e, DampingModel::exact_pull), true), e, 1e-4);
 }
 
+TEST(DampedImpact, LiggghtsNoPullIsLiggghtsEtaWithTheForceClamped) {
+  // "liggghts_no_pull" = LIGGGHTS's closed-form eta with limitForce on: the same eta as
+  // "liggghts", and an impact ends as the reduced equation with the clamp predicts (about 30 %
+  // above the input e = 0.2), while "liggghts" (pulling tail) ends as the unclamped one.
+  const double e = 0.2;
+  const double eta = hertz_damping_factor(e, DampingModel::liggghts);
+  EXPECT_EQ(hertz_damping_factor(e, DampingModel::liggghts_no_pull), eta);
+  EXPECT_FALSE(allows_pull(DampingModel::liggghts_no_pull));
+  EXPECT_TRUE(allows_pull(DampingModel::liggghts));
+  const Material rock{"rock", 1e9, 0.25};
+  const double r = 0.005;
+  const ImpactResult clamped = run_impact({rock}, r, 2650, 0, 0, 1.0, e, true, 2e-7, DampingModel::liggghts_no_pull);
+  EXPECT_NEAR(clamped.restitution / hertz_restitution_for(eta, false), 1.0, 0.02);
+  EXPECT_GT(clamped.restitution, 1.2 * e);
+  const ImpactResult pulling = run_impact({rock}, r, 2650, 0, 0, 1.0, e, true, 2e-7, DampingModel::liggghts);
+  EXPECT_NEAR(pulling.restitution / hertz_restitution_for(eta, true), 1.0, 0.02);
+}
+
 }  // namespace
 }  // namespace scree
