@@ -150,6 +150,11 @@ def main(argv):
     ap.add_argument("--liggghts", action="append", default=[], metavar="LABEL=final.dump",
                     help="a LIGGGHTS final dump (repeatable)")
     ap.add_argument("--json", help="also write the numbers here")
+    ap.add_argument("--pair", action="append", default=[], metavar="B:A",
+                    help="print W1 and the x95 difference of deposit B against A (repeatable; default: every pair)")
+    ap.add_argument("--band", action="append", default=[], metavar="REF:L1,L2,...",
+                    help="a perturbation band: W1 and x95 of each Lk against REF, and the spread of x95 over "
+                         "REF and all Lk (repeatable)")
     args = ap.parse_args(argv)
     with open(args.spec) as f:
         spec = json.load(f)
@@ -169,16 +174,41 @@ def main(argv):
         s = summary(grains)
         result["deposits"][label] = s
         print("%-24s %7d %9.4f %9.4f %9.4f" % (label, s["grains"], s["mass_kg"], s["x95_m"], s["x99_m"]))
-    if len(deposits) > 1:
-        print("%-48s %8s %11s" % ("pair (b vs a)", "W1_m", "x95 b-a %"))
-        for i in range(len(deposits)):
-            for j in range(i + 1, len(deposits)):
-                (la, a), (lb, b) = deposits[i], deposits[j]
-                d = w1(a, b)
-                xa, xb = result["deposits"][la]["x95_m"], result["deposits"][lb]["x95_m"]
-                rel = 100.0 * (xb - xa) / abs(xa) if xa != 0 else float("nan")
-                result["w1_m"]["%s vs %s" % (lb, la)] = {"w1_m": d, "x95_diff_percent": rel}
-                print("%-48s %8.4f %11.1f" % ("%s vs %s" % (lb, la), d, rel))
+    by_label = dict(deposits)
+
+    def compare(lb, la):
+        d = w1(by_label[la], by_label[lb])
+        xa, xb = result["deposits"][la]["x95_m"], result["deposits"][lb]["x95_m"]
+        rel = 100.0 * (xb - xa) / abs(xa) if xa != 0 else float("nan")
+        result["w1_m"]["%s vs %s" % (lb, la)] = {"w1_m": d, "x95_diff_percent": rel}
+        return d, rel
+
+    if args.pair:
+        pairs = [tuple(p.split(":", 1)) for p in args.pair]
+    else:
+        pairs = [(deposits[j][0], deposits[i][0]) for i in range(len(deposits)) for j in range(i + 1, len(deposits))]
+    if pairs:
+        print("%-56s %8s %11s" % ("pair (b vs a)", "W1_m", "x95 b-a %"))
+        for lb, la in pairs:
+            d, rel = compare(lb, la)
+            print("%-56s %8.4f %11.1f" % ("%s vs %s" % (lb, la), d, rel))
+    result["bands"] = {}
+    for band in args.band:
+        ref, _, members = band.partition(":")
+        members = [m for m in members.split(",") if m]
+        rows = [compare(m, ref) for m in members]
+        x95 = [result["deposits"][l]["x95_m"] for l in [ref] + members]
+        mean = sum(x95) / len(x95)
+        spread = {"reference": ref, "members": members,
+                  "w1_m_max": max(d for d, _ in rows) if rows else 0.0,
+                  "x95_diff_percent_max_abs": max(abs(r) for _, r in rows) if rows else 0.0,
+                  "x95_min_m": min(x95), "x95_max_m": max(x95), "x95_mean_m": mean,
+                  "x95_range_percent_of_mean": 100.0 * (max(x95) - min(x95)) / mean if mean else float("nan")}
+        result["bands"][ref] = spread
+        print("band of %s (%d perturbed runs): W1 vs it up to %.4f m, x95 vs it up to %.1f %%; x95 over all %d: "
+              "%.4f .. %.4f m (range %.1f %% of the mean %.4f m)" %
+              (ref, len(members), spread["w1_m_max"], spread["x95_diff_percent_max_abs"], len(x95),
+               spread["x95_min_m"], spread["x95_max_m"], spread["x95_range_percent_of_mean"], mean))
     if args.json:
         with open(args.json, "w") as f:
             json.dump(result, f, indent=1)

@@ -28,15 +28,17 @@ gran_tangential_history, gran_rolling_friction_epsd2, fix_wall_gran, fix_mesh_su
   * time step, gravity and neighbour skin from the state; the box encloses every wall and
     grain, and ends 2 r_max past the open end of the channel, where Scree removes lost grains
     (LIGGGHTS loses atoms that leave the box: thermo_modify lost ignore).
-Not mapped (differences of the codes' models, not of the case; docs/performance.md, "Scree vs
-LIGGGHTS"): Scree's damping model (its default "exact_no_pull" clamps the normal force at >= 0
-and tunes eta to meet e exactly; LIGGGHTS uses the closed-form beta of Antypov & Elliott and
-allows a pulling force unless limitForce on); Scree's synchronised Verlet (LIGGGHTS: standard
-velocity Verlet); the epsd2 rolling stiffness (LIGGGHTS rolling_model_epsd2.h: k_r = k_t R*^2 with
-k_t = 8 G* sqrt(R* d); Scree: k_r = 2.25 k_n mu_r^2 R*^2, about 14x softer for mu_r = 0.2,
-nu = 0.25); LIGGGHTS's tangential history tests the Coulomb limit on the spring force alone and
-drops the tangential dashpot while sliding (Scree: spring + dashpot, capped); LIGGGHTS's cdt
-torque scales with the elastic part k_n d of the normal force (Scree: |F_n|).
+Not mapped (differences of the codes' models, not of the case; docs/physics.md, "Scree and
+LIGGGHTS", and docs/performance.md): LIGGGHTS 3.8 has one tangential Coulomb test (on the spring
+force alone, dashpot dropped while sliding; Scree: contact.tangential_coulomb), one way of keeping
+the springs in the tangent plane (projection without restoring the length, rolling torque not
+projected; Scree: contact.history_projection) and one integrator (nve/sphere: standard velocity
+Verlet; Scree: run.integrator), so a spec with Scree's defaults there runs a slightly different
+model in LIGGGHTS. The damping: "liggghts" is LIGGGHTS's own; "liggghts_no_pull" is written as
+limitForce on; Scree's "exact_*" factors have no LIGGGHTS counterpart (the deck gets LIGGGHTS's
+beta from the same restitution). Rolling: "epsd2" is the same model in both codes (k_r = k_t R*^2);
+Scree's "epsd" is LIGGGHTS's epsd with coefficientRollingViscousDamping 0, written so; LIGGGHTS's
+cdt scales with the elastic part k_n d of the normal force (Scree: |F_n|).
 """
 import argparse
 import json
@@ -48,6 +50,8 @@ import sys
 DEFAULT_CONTACT = {
     "rolling_model": "epsd2",
     "damping": "exact_no_pull",
+    "tangential_coulomb": "spring_and_dashpot",
+    "history_projection": "keep_length",
     "flow_flow": {"friction": 0.5, "rolling_friction": 0.2, "restitution": 0.2},
     "flow_base": {"friction": 0.18, "rolling_friction": 0.2, "restitution": 0.2},
     "flow_wall": {"friction": 0.18, "rolling_friction": 0.2, "restitution": 0.2},
@@ -59,7 +63,7 @@ DEFAULT_GATE_OPEN_TIME_S = 0.0
 def contact_of(spec):
     c = dict(DEFAULT_CONTACT)
     given = spec.get("contact", {})
-    for key in ("rolling_model", "damping"):
+    for key in ("rolling_model", "damping", "tangential_coulomb", "history_projection"):
         if key in given:
             c[key] = given[key]
     for key in ("flow_flow", "flow_base", "flow_wall"):
@@ -210,7 +214,9 @@ def main(argv):
     model = "model hertz tangential history"
     if rolling != "none":
         model += " rolling_friction %s" % rolling
-    model_keywords = " limitForce on" if args.limit_force else ""
+    # Scree's "liggghts_no_pull" is LIGGGHTS's beta with the force clamped: limitForce on.
+    limit_force = args.limit_force or contact["damping"] == "liggghts_no_pull"
+    model_keywords = " limitForce on" if limit_force else ""
 
     lines = []
     add = lines.append
@@ -239,6 +245,10 @@ def main(argv):
     if rolling != "none":
         add("fix m5 all property/global coefficientRollingFriction peratomtypepair %d &\n    %s" %
             (n_types, matrix(n_types, pair_value(contact, species_count, "rolling_friction"))))
+    if rolling == "epsd":
+        # Scree's epsd is Ai et al.'s spring without the viscous damping torque (docs/physics.md).
+        add("fix m6 all property/global coefficientRollingViscousDamping peratomtypepair %d &\n    %s" %
+            (n_types, matrix(n_types, lambda a, b: 0.0)))
     add("")
     add("pair_style gran %s%s" % (model, model_keywords))
     add("pair_coeff * *")
