@@ -3,6 +3,7 @@ add_library(scree_engine
   particles/particle_store.cpp
   contact/pair_table.cpp
   contact/restitution_damping.cpp
+  contact/pair_block_kernel.cpp
   geometry/wall.cpp
   neighbor/cell_grid.cpp
   neighbor/pair_list.cpp
@@ -11,6 +12,10 @@ add_library(scree_engine
   simulation.cpp
   contact_forces.cpp
 )
+# The vectorised contact kernel: sqrt that does not set errno and selects that may evaluate both
+# sides, so its loops vectorise. Neither option changes a computed value (IEEE operations either
+# way; errno and floating-point traps are never used).
+set_source_files_properties(contact/pair_block_kernel.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 target_include_directories(scree_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(scree_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 

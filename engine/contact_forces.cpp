@@ -3,77 +3,148 @@
 // of threads. Sub-models run in a fixed order: geometry -> normal -> tangential -> rolling.
 #include <cmath>
 
+#include <omp.h>
 
 #include "contact/cohesion_sjkr.hpp"
 #include "contact/normal_hertz.hpp"
+#include "contact/pair_block_kernel.hpp"
 #include "contact/rolling_resistance.hpp"
 #include "contact/tangential_history.hpp"
 #include "simulation.hpp"
 
 namespace scree {
 
-template <class Rolling>
+// Particle pairs: the listed pairs are filtered (branch-free) into blocks of touching contacts,
+// each block's inputs are gathered into structure-of-arrays form, the vectorised contact law runs
+// over the block (contact/pair_block_kernel.hpp: the same arithmetic as the per-contact reference
+// functions); the owner's share is added to the owner's sum, the partner's written to its slot.
 void Simulation::pair_forces(double history_dt) {
   const std::size_t np = pairs_.size();
   const std::size_t nm = particles_.moving_count();
-  const auto x = particles_.position_m();
-  const auto r = particles_.radius_m();
-  const auto m = particles_.mass_kg();
-  const auto mat = particles_.material();
-  const bool pull = allows_pull(settings_.damping_model);
+  const Vec3* x = particles_.position_m().data();
+  const double* r = particles_.radius_m().data();
+  const double* m = particles_.mass_kg().data();
+  const std::uint16_t* mat = particles_.material().data();
   const Vec3* ve = eval_velocity_m_s_.data();
   const Vec3* we = eval_angular_velocity_rad_s_.data();
+  const std::uint32_t* owner = pairs_.owner.data();
+  const std::uint32_t* partner = pairs_.partner.data();
+  const std::uint32_t* partner_slot = pairs_.partner_slot.data();
+  std::uint8_t* touching = pair_touching_.data();
+  std::uint8_t* partner_touching = partner_touching_.data();
+  ContactHistory* history = pair_history_.data();
+  const std::uint32_t* owner_start = pairs_.owner_start.data();
+  Vec3* owner_force = owner_force_sum_n_.data();
+  Vec3* owner_torque = owner_torque_sum_n_m_.data();
+  const Vec3 g = settings_.gravity_m_s2;
+  const AirDrag& drag = settings_.air_drag;
+  const bool drag_on = drag.enabled();
+  Vec3* partner_force = partner_force_n_.data();
+  Vec3* partner_torque = partner_torque_n_m_.data();
+  const PairTable& table = pairs_table_;
+  PairKernelOptions options;
+  options.history_dt_s = history_dt;
+  options.allow_pull = allows_pull(settings_.damping_model);
+  options.coulomb = settings_.tangential_coulomb;
+  options.frame = settings_.history_frame;
+  options.rolling = settings_.rolling_model;
 
-#pragma omp parallel for schedule(static) if(np >= settings_.parallel_min_items)
-  for (std::size_t k = 0; k < np; ++k) {
-    const std::uint32_t i = pairs_.owner[k];
-    const std::uint32_t j = pairs_.partner[k];
-    const Vec3 d = x[i] - x[j];
-    const double r_sum = r[i] + r[j];
-    const double dist2 = d.squaredNorm();
-    if (dist2 >= r_sum * r_sum) {
-      // Open: the gather skips it by its flag, so its force slots need no writing.
-      if (pair_touching_[k]) {
-        pair_touching_[k] = 0;
-        if (j < nm) partner_touching_[pairs_.partner_slot[k]] = 0;
-        pair_history_[k] = ContactHistory{};
-      }
-      continue;
+  // Each thread takes the pairs of one contiguous range of owners: every pair's result depends
+  // only on its own inputs, and each owner's sum is taken by one thread in pair order, starting
+  // from gravity (and drag) as the gather did before, so no result depends on the split.
+#pragma omp parallel if(np >= settings_.parallel_min_items)
+  {
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t first_owner = nm * thread / threads, end_owner = nm * (thread + 1) / threads;
+    for (std::size_t i = first_owner; i < end_owner; ++i) {
+      Vec3 force = m[i] * g;
+      // Drag with the same predicted velocity as the dashpots (see simulation.hpp).
+      if (drag_on) force += drag.force_n(r[i], ve[i]);
+      owner_force[i] = force;
+      owner_torque[i] = Vec3::Zero();
     }
-    pair_touching_[k] = 1;
-    const double dist = std::sqrt(dist2);
-    const Vec3 n = d / dist;  // from partner j to owner i
-    const double overlap = r_sum - dist;
-    const double arm_i = r[i] - 0.5 * overlap;  // centre to contact point
-    const double arm_j = r[j] - 0.5 * overlap;
-    const double r_eff = r[i] * r[j] / r_sum;
-    // A fixed partner has infinite mass: the effective mass is the moving particle's own.
-    const double m_eff = j >= nm ? m[i] : m[i] * m[j] / (m[i] + m[j]);
-    const Vec3 v_rel = ve[i] - ve[j] - (arm_i * we[i] + arm_j * we[j]).cross(n);
-    const double vn = v_rel.dot(n);
-    const Vec3 vt = v_rel - vn * n;
-    const PairCoefficients& c = pairs_table_(mat[i], mat[j]);
-
-    const NormalContact normal = hertz_normal(overlap, vn, r_eff, m_eff, c, pull);
-    ContactHistory& h = pair_history_[k];
-    const Vec3 ft = tangential_history_force(h.shear_m, n, vt, history_dt, normal.force_n,
-                                             normal.contact_radius_m, normal.damping_n_s_m, c,
-                                             settings_.tangential_coulomb, settings_.history_frame);
-    const Vec3 roll = Rolling::compute(h.rolling_torque_n_m, n, we[i] - we[j], history_dt, normal, r_eff, c,
-                                       settings_.history_frame);
-    const Vec3 n_cross_ft = n.cross(ft);
-    double force_normal_n = normal.force_n;
-    if (c.cohesion_energy_density_j_m3 > 0.0)
-      force_normal_n -= sjkr_cohesion_force_n(c.cohesion_energy_density_j_m3, sphere_intersection_area_m2(dist, r[i], r[j]));
-    const Vec3 force = force_normal_n * n + ft;
-    pair_force_n_[k] = force;
-    pair_torque_owner_n_m_[k] = -arm_i * n_cross_ft + roll;
-    if (j < nm) {
-      // The partner's share goes to its own contiguous slot (see PairList::partner_slot).
-      const std::uint32_t q = pairs_.partner_slot[k];
-      partner_touching_[q] = 1;
-      partner_force_n_[q] = force;
-      partner_torque_n_m_[q] = -arm_j * n_cross_ft - roll;
+    const std::size_t hi = owner_start[end_owner];
+    std::size_t next = owner_start[first_owner];
+    PairBlock block;
+    std::uint32_t pair_of[kPairBlock];
+    while (next < hi) {
+      // Filter: the next touching pairs, up to one block. Every listed pair is written, but the
+      // count only advances for a touching one: no branch on a flag that follows no pattern.
+      std::size_t count = 0;
+      for (; next < hi && count < kPairBlock; ++next) {
+        const std::uint32_t i = owner[next], j = partner[next];
+        const Vec3 d = x[i] - x[j];
+        const double r_sum = r[i] + r[j];
+        const double dist2 = d.squaredNorm();
+        const std::uint8_t touch = dist2 < r_sum * r_sum;
+        const std::uint8_t was_touching = touching[next];
+        touching[next] = touch;
+        // The one branch here is taken only when a contact has just opened (rare, so predicted).
+        if (was_touching > touch) {
+          // The gather skips it by its flag, so its force slots need no writing.
+          if (j < nm) partner_touching[partner_slot[next]] = 0;
+          history[next] = ContactHistory{};
+        }
+        pair_of[count] = static_cast<std::uint32_t>(next);
+        block.dx[count] = d.x();
+        block.dy[count] = d.y();
+        block.dz[count] = d.z();
+        block.dist2[count] = dist2;
+        count += touch;
+      }
+      if (count == 0) continue;
+      for (std::size_t s = 0; s < count; ++s) {  // gather the block's inputs
+        const std::uint32_t k = pair_of[s], i = owner[k], j = partner[k];
+        const bool fixed = j >= nm;
+        block.radius_i_m[s] = r[i];
+        block.radius_j_m[s] = r[j];
+        block.mass_i_kg[s] = m[i];
+        block.mass_j_kg[s] = fixed ? 0.0 : m[j];
+        const Vec3 dv = ve[i] - ve[j];
+        block.dvx[s] = dv.x();
+        block.dvy[s] = dv.y();
+        block.dvz[s] = dv.z();
+        block.wix[s] = we[i].x();
+        block.wiy[s] = we[i].y();
+        block.wiz[s] = we[i].z();
+        block.wjx[s] = we[j].x();
+        block.wjy[s] = we[j].y();
+        block.wjz[s] = we[j].z();
+        const PairCoefficients& c = table(mat[i], mat[j]);
+        block.youngs_pa[s] = c.effective_youngs_pa;
+        block.shear_pa[s] = c.effective_shear_pa;
+        block.friction[s] = c.friction;
+        block.rolling_friction[s] = c.rolling_friction;
+        block.damping_factor[s] = c.damping_factor;
+        block.tangential_damping_ratio[s] = c.tangential_damping_ratio;
+        block.cohesion_j_m3[s] = c.cohesion_energy_density_j_m3;
+        const ContactHistory& h = history[k];
+        block.sx[s] = h.shear_m.x();
+        block.sy[s] = h.shear_m.y();
+        block.sz[s] = h.shear_m.z();
+        block.mx[s] = h.rolling_torque_n_m.x();
+        block.my[s] = h.rolling_torque_n_m.y();
+        block.mz[s] = h.rolling_torque_n_m.z();
+      }
+      block.count = count;
+      pair_block_forces(block, options);
+      for (std::size_t s = 0; s < count; ++s) {  // scatter the two shares and the history
+        const std::uint32_t k = pair_of[s], i = owner[k], j = partner[k];
+        const Vec3 force(block.fx[s], block.fy[s], block.fz[s]);
+        owner_force[i] += force;
+        owner_torque[i] += Vec3(block.tix[s], block.tiy[s], block.tiz[s]);
+        if (j < nm) {
+          // The partner's share goes to its own contiguous slot (see PairList::partner_slot).
+          const std::uint32_t q = partner_slot[k];
+          partner_touching[q] = 1;
+          partner_force[q] = force;
+          partner_torque[q] = Vec3(block.tjx[s], block.tjy[s], block.tjz[s]);
+        }
+        ContactHistory& h = history[k];
+        h.shear_m = Vec3(block.sx[s], block.sy[s], block.sz[s]);
+        h.rolling_torque_n_m = Vec3(block.mx[s], block.my[s], block.mz[s]);
+      }
     }
   }
 }
@@ -135,12 +206,6 @@ void Simulation::gather_forces(double half_kick_dt_s) {
   const std::size_t nm = particles_.moving_count();
   auto f = particles_.force_n();
   auto t = particles_.torque_n_m();
-  const auto m = particles_.mass_kg();
-  const Vec3 g = settings_.gravity_m_s2;
-  const auto r = particles_.radius_m();
-  const AirDrag& drag = settings_.air_drag;
-  const bool drag_on = drag.enabled();
-  const Vec3* ve = eval_velocity_m_s_.data();
   const bool kick = half_kick_dt_s > 0.0;
   auto v = particles_.velocity_m_s();
   auto w = particles_.angular_velocity_rad_s();
@@ -148,28 +213,20 @@ void Simulation::gather_forces(double half_kick_dt_s) {
   const auto inv_i = particles_.inverse_inertia_per_kg_m2();
   // Local pointers: the stores to f, t, v, w below would otherwise make the compiler reload
   // every vector's data pointer in the inner loops.
-  const std::uint32_t* owner_start = pairs_.owner_start.data();
+  const Vec3* owner_force = owner_force_sum_n_.data();
+  const Vec3* owner_torque = owner_torque_sum_n_m_.data();
   const std::uint32_t* partner_start = pairs_.partner_start.data();
-  const std::uint8_t* touching = pair_touching_.data();
   const std::uint8_t* partner_touching = partner_touching_.data();
-  const Vec3* owner_force = pair_force_n_.data();
-  const Vec3* owner_torque = pair_torque_owner_n_m_.data();
   const Vec3* partner_force = partner_force_n_.data();
   const Vec3* partner_torque = partner_torque_n_m_.data();
 #pragma omp parallel for schedule(static) if(nm >= settings_.parallel_min_items)
   for (std::size_t i = 0; i < nm; ++i) {
-    Vec3 force = m[i] * g;
-    // Drag with the same predicted velocity as the dashpots (see simulation.hpp).
-    if (drag_on) force += drag.force_n(r[i], ve[i]);
-    Vec3 torque = Vec3::Zero();
+    // Gravity, drag and the owner's shares, summed by pair_forces.
+    Vec3 force = owner_force[i];
+    Vec3 torque = owner_torque[i];
     // Branch-free: about half the listed pairs touch, in no predictable pattern, so a skipped
     // slot costs a mispredicted branch. An open slot adds flag 0 x (its last, finite value; slots
     // are zeroed at each rebuild) = a signed zero, which leaves the sum's value unchanged.
-    for (std::uint32_t k = owner_start[i]; k < owner_start[i + 1]; ++k) {
-      const double on = touching[k];
-      force += on * owner_force[k];
-      torque += on * owner_torque[k];
-    }
     for (std::uint32_t q = partner_start[i]; q < partner_start[i + 1]; ++q) {
       const double on = partner_touching[q];
       force -= on * partner_force[q];
@@ -191,21 +248,18 @@ void Simulation::gather_forces(double half_kick_dt_s) {
 }
 
 void Simulation::compute_forces(double history_dt, double half_kick_dt_s) {
+  pair_forces(history_dt);
   switch (settings_.rolling_model) {
     case RollingModel::none:
-      pair_forces<RollingNone>(history_dt);
       wall_forces<RollingNone>(history_dt);
       break;
     case RollingModel::cdt:
-      pair_forces<RollingCdt>(history_dt);
       wall_forces<RollingCdt>(history_dt);
       break;
     case RollingModel::epsd:
-      pair_forces<RollingEpsd>(history_dt);
       wall_forces<RollingEpsd>(history_dt);
       break;
     case RollingModel::epsd2:
-      pair_forces<RollingEpsd2>(history_dt);
       wall_forces<RollingEpsd2>(history_dt);
       break;
   }

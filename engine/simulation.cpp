@@ -196,9 +196,9 @@ void Simulation::rebuild_neighbors() {
   const std::size_t np = pairs_.size();
   pair_history_.resize(np);
   pair_touching_.assign(np, 0);
+  owner_force_sum_n_.resize(nm);
+  owner_torque_sum_n_m_.resize(nm);
   // Zeroed, not just sized: the gather multiplies open slots by 0 (contact_forces.cpp).
-  pair_force_n_.assign(np, Vec3::Zero());
-  pair_torque_owner_n_m_.assign(np, Vec3::Zero());
   const std::size_t n_partner_slots = pairs_.partner_pairs.size();
   partner_touching_.assign(n_partner_slots, 0);
   partner_force_n_.assign(n_partner_slots, Vec3::Zero());
@@ -315,11 +315,12 @@ MemoryUsage Simulation::memory_usage() const {
   const std::size_t n = particles_.size();
   u.particle_bytes = particles_.bytes_per_particle() * n +
                      (eval_velocity_m_s_.capacity() + eval_angular_velocity_rad_s_.capacity() +
-                      position_at_build_m_.capacity()) * sizeof(Vec3);
+                      position_at_build_m_.capacity() + owner_force_sum_n_.capacity() +
+                      owner_torque_sum_n_m_.capacity()) * sizeof(Vec3);
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
   u.contact_bytes = bytes(pairs_.owner) + bytes(pairs_.partner) + bytes(pairs_.owner_start) +
                     bytes(pairs_.partner_start) + bytes(pairs_.partner_pairs) + bytes(pairs_.partner_slot) + bytes(pair_history_) +
-                    bytes(pair_touching_) + bytes(pair_force_n_) + bytes(pair_torque_owner_n_m_) +
+                    bytes(pair_touching_) +
                     bytes(partner_touching_) + bytes(partner_force_n_) + bytes(partner_torque_n_m_) +
                     bytes(wall_contact_start_) +
                     bytes(wall_contact_particle_) + bytes(wall_contact_wall_) + bytes(wall_history_) +

@@ -134,8 +134,7 @@ class Simulation {
   void rebuild_neighbors();
   // Forces at the current positions; with half_kick_dt_s > 0 also the closing half kick of a step.
   void compute_forces(double history_dt_s, double half_kick_dt_s = 0.0);
-  template <class Rolling>
-  void pair_forces(double history_dt_s);
+  void pair_forces(double history_dt_s);  // particle pairs (vectorised kernel, all models)
   template <class Rolling>
   void wall_forces(double history_dt_s);
   void gather_forces(double half_kick_dt_s);
@@ -165,7 +164,9 @@ class Simulation {
   PairList pairs_;
   std::vector<ContactHistory> pair_history_;
   std::vector<std::uint8_t> pair_touching_;
-  std::vector<Vec3> pair_force_n_, pair_torque_owner_n_m_;
+  // Per moving particle: gravity (+ drag) plus the owner's shares of its pairs, summed by the
+  // pair loop in pair order (each owner's pairs are on one thread); the gather adds the rest.
+  std::vector<Vec3> owner_force_sum_n_, owner_torque_sum_n_m_;
   // The partner's share of each moving-moving pair, in partner order (slot q of PairList::
   // partner_pairs): the gather reads it contiguously instead of jumping through the pair list.
   std::vector<std::uint8_t> partner_touching_;
