@@ -1,5 +1,7 @@
 #include "calibrate/sim_cache.hpp"
 
+#include <stdexcept>
+
 #include "spec/job_spec_json.hpp"
 
 namespace scree::calibrate {
@@ -19,7 +21,8 @@ std::vector<DepositCurves> SimulationCache::run(const std::vector<JobSpec>& spec
       }
     }
   }
-  const std::vector<DepositCurves> results = run_batch(simulator_, todo, threads_);
+  const std::vector<DepositCurves> results = todo.empty() ? std::vector<DepositCurves>{} : batch_(todo);
+  if (results.size() != todo.size()) throw std::runtime_error("the batch simulator returned a wrong number of results");
   for (std::size_t k = 0; k < todo.size(); ++k) cache_[todo_keys[k]] = results[k];
   std::vector<DepositCurves> out;
   for (const auto& k : keys) out.push_back(cache_.at(k));

@@ -12,14 +12,14 @@ namespace scree::calibrate {
 
 class SimulationCache {
  public:
-  SimulationCache(Simulator simulator, int threads) : simulator_(std::move(simulator)), threads_(threads) {}
+  SimulationCache(Simulator simulator, int threads) : batch_(batch_simulator(std::move(simulator), threads)) {}
+  explicit SimulationCache(BatchSimulator batch) : batch_(std::move(batch)) {}
   // One result per spec, in order; only the specs not seen before are simulated.
   std::vector<DepositCurves> run(const std::vector<JobSpec>& specs);
   std::size_t runs() const { return cache_.size(); }
 
  private:
-  Simulator simulator_;
-  int threads_ = 1;
+  BatchSimulator batch_;
   std::map<std::string, DepositCurves> cache_;
 };
 

@@ -22,4 +22,10 @@ std::vector<DepositCurves> run_batch(const Simulator& simulator, const std::vect
   return out;
 }
 
+BatchSimulator batch_simulator(Simulator simulator, int threads) {
+  return [simulator = std::move(simulator), threads](const std::vector<JobSpec>& specs) {
+    return run_batch(simulator, specs, threads);
+  };
+}
+
 }  // namespace scree::calibrate

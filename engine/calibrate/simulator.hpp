@@ -24,9 +24,17 @@ struct DepositCurves {
 
 using Simulator = std::function<DepositCurves(const JobSpec& spec)>;
 
+// A whole batch at once, results in input order: the server's simulator, which queues each spec
+// as a job for its worker pool and waits for them all. It may throw to abort the workflow
+// (cancel, shutdown, a failed run).
+using BatchSimulator = std::function<std::vector<DepositCurves>(const std::vector<JobSpec>& specs)>;
+
 // Runs every spec, `threads` at a time (OpenMP; each run single-threaded), and returns the
 // results in input order, so the outcome does not depend on the thread count. Rethrows the first
 // failure (in input order) after all runs ended.
 std::vector<DepositCurves> run_batch(const Simulator& simulator, const std::vector<JobSpec>& specs, int threads);
+
+// `simulator` run through run_batch with `threads`, as a BatchSimulator.
+BatchSimulator batch_simulator(Simulator simulator, int threads);
 
 }  // namespace scree::calibrate

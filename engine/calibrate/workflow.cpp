@@ -104,9 +104,18 @@ struct Parameter {
 
 CalibrationReport run_calibration(const MeasuredExperiment& experiment, const JobSpec& base_in, const Simulator& simulator,
                                   const WorkflowOptions& options, const std::vector<HoldOut>& holdouts) {
+  return run_calibration(experiment, base_in, batch_simulator(simulator, options.threads), options, holdouts);
+}
+
+CalibrationReport run_calibration(const MeasuredExperiment& experiment, const JobSpec& base_in,
+                                  const BatchSimulator& simulator, const WorkflowOptions& options,
+                                  const std::vector<HoldOut>& holdouts) {
   const std::vector<Candidate> library = chosen_candidates(options.candidates);
   const JobSpec base = normalised_for_candidates(base_in);
-  SimulationCache sims(simulator, options.threads);
+  SimulationCache sims(simulator);
+  const auto stage = [&options](const char* name) {
+    if (options.on_stage) options.on_stage(name);
+  };
   CalibrationReport rep;
   rep.command = options.command;
   rep.experiment_name = experiment.name;
@@ -118,6 +127,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
   const auto n = static_cast<Eigen::Index>(layout.size());
 
   // 1-2. Observables, baseline seeds and the noise.
+  stage("baseline");
   const std::vector<DepositCurves> baseline_runs = sims.run(with_seeds(base, rep.seeds));
   const Eigen::MatrixXd y_base = observe_all(layout, baseline_runs);
   rep.measured = observe(layout, experiment.deposit);
@@ -173,6 +183,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
     }
     if (probe_changes[k].empty()) probe_changes[k].push_back(direction * c.probe_step);  // degenerate range
   }
+  stage("signatures");
   const std::vector<DepositCurves> probe_runs = sims.run(probe_specs);
   std::size_t at = 0;
   std::vector<CandidateResponse> responses;
@@ -381,6 +392,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
         while (k < d && ++index[k] == levels[k]) index[k++] = 0;
         if (k == d) break;
       }
+      stage("calibration");
       const std::vector<DepositCurves> runs = sims.run(specs);
       Eigen::MatrixXd means(static_cast<Eigen::Index>(design.size()), n);
       for (std::size_t i = 0; i < design.size(); ++i) {
@@ -423,6 +435,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
   rep.calibrated_spec = to_json(calibrated);
   if (!rep.calibrated.empty()) {
     rep.validated = true;
+    stage("validation");
     const std::vector<DepositCurves> after_runs = sims.run(with_seeds(calibrated, rep.validation_seeds));
     rep.after_mean = observe_all(layout, after_runs).colwise().mean().transpose();
     rep.chi2_after = noise.whiten(Eigen::VectorXd(rep.measured - rep.after_mean)).squaredNorm();
@@ -449,6 +462,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
   }
 
   // Held-out mixtures: predicted with the calibrated values, never fitted.
+  if (!holdouts.empty()) stage("holdouts");
   for (const HoldOut& h : holdouts) {
     const JobSpec hb = normalised_for_candidates(h.base);
     JobSpec hc = hb;

@@ -5,6 +5,7 @@
 // its own file (observables_vector, noise_model, candidates, model_selection, response_surface,
 // gap_metrics); this file only runs them in order.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -45,6 +46,9 @@ struct WorkflowOptions {
   double level = 0.95;                   // of the gap and fit tests
   int threads = 1;                       // simulations run in parallel
   std::string command;                   // the command that reproduces the run (provenance)
+  // Called as each step starts its simulations: "baseline", "signatures", "calibration",
+  // "validation", "holdouts". Empty: not called.
+  std::function<void(const std::string& stage)> on_stage;
 };
 
 // Another mixture of the same setup, used only to check the calibrated model's prediction.
@@ -121,5 +125,9 @@ struct CalibrationReport {
 // Throws InvalidInput ("/candidates/k": unknown id) and whatever the simulator throws.
 CalibrationReport run_calibration(const MeasuredExperiment& experiment, const JobSpec& base, const Simulator& simulator,
                                   const WorkflowOptions& options, const std::vector<HoldOut>& holdouts = {});
+// The same with a batch simulator (the server's job queue); options.threads is not used.
+CalibrationReport run_calibration(const MeasuredExperiment& experiment, const JobSpec& base,
+                                  const BatchSimulator& simulator, const WorkflowOptions& options,
+                                  const std::vector<HoldOut>& holdouts = {});
 
 }  // namespace scree::calibrate
