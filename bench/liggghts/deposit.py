@@ -152,6 +152,9 @@ def main(argv):
     ap.add_argument("--json", help="also write the numbers here")
     ap.add_argument("--pair", action="append", default=[], metavar="B:A",
                     help="print W1 and the x95 difference of deposit B against A (repeatable; default: every pair)")
+    ap.add_argument("--pool", action="append", default=[], metavar="NAME=L1,L2,...",
+                    help="a deposit made of the grains of several (each run's grains keep their mass; the runs "
+                         "release the same mass, so each counts equally): the ensemble's deposit (repeatable)")
     ap.add_argument("--band", action="append", default=[], metavar="REF:L1,L2,...",
                     help="a perturbation band: W1 and x95 of each Lk against REF, and the spread of x95 over "
                          "REF and all Lk (repeatable)")
@@ -168,6 +171,10 @@ def main(argv):
 
     deposits = [(label, grains_from_scree(path, profile)) for label, path in labelled(args.scree, "scree")]
     deposits += [(label, grains_from_liggghts(path, profile, densities)) for label, path in labelled(args.liggghts, "liggghts")]
+    for pool in args.pool:
+        name, _, members = pool.partition("=")
+        found = dict(deposits)
+        deposits.append((name, [g for m in members.split(",") if m for g in found[m]]))
     result = {"deposits": {}, "w1_m": {}}
     print("%-24s %7s %9s %9s %9s" % ("deposit", "grains", "mass_kg", "x95_m", "x99_m"))
     for label, grains in deposits:
