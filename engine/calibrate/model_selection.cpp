@@ -75,6 +75,18 @@ double residual_cosine(const Eigen::MatrixXd& a, const Eigen::VectorXd& u, const
 double CandidateResponse::lowest() const { return std::min(0.0, *std::min_element(changes.begin(), changes.end())); }
 double CandidateResponse::highest() const { return std::max(0.0, *std::max_element(changes.begin(), changes.end())); }
 
+namespace {
+
+// The pchip end slope: the three-point formula, kept shape-preserving (Moler 2004, pchip.m).
+double pchip_end_slope(double h0, double h1, double del0, double del1) {
+  double d = ((2.0 * h0 + h1) * del0 - h0 * del1) / (h0 + h1);
+  if (d * del0 <= 0.0) d = 0.0;
+  else if (del0 * del1 <= 0.0 && std::abs(d) > std::abs(3.0 * del0)) d = 3.0 * del0;
+  return d;
+}
+
+}  // namespace
+
 Eigen::VectorXd CandidateResponse::at(double change) const {
   // Points sorted by change, with (0, 0) among them.
   std::vector<std::pair<double, Eigen::VectorXd>> pts;
@@ -85,8 +97,31 @@ Eigen::VectorXd CandidateResponse::at(double change) const {
   if (change >= pts.back().first) return pts.back().second;
   std::size_t k = 1;
   while (pts[k].first < change) ++k;
-  const double t = (change - pts[k - 1].first) / (pts[k].first - pts[k - 1].first);
-  return (1.0 - t) * pts[k - 1].second + t * pts[k].second;
+  const double h = pts[k].first - pts[k - 1].first;
+  const double t = (change - pts[k - 1].first) / h;
+  if (linear || pts.size() < 3) return (1.0 - t) * pts[k - 1].second + t * pts[k].second;
+  // Slopes at the two ends of interval [k-1, k], per observable.
+  const std::size_t last = pts.size() - 1;
+  auto width = [&](std::size_t i) { return pts[i + 1].first - pts[i].first; };
+  const Eigen::Index n = pts.front().second.size();
+  Eigen::VectorXd out(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    auto del = [&](std::size_t i) { return (pts[i + 1].second[j] - pts[i].second[j]) / width(i); };
+    auto slope = [&](std::size_t i) {
+      if (i == 0) return pchip_end_slope(width(0), width(1), del(0), del(1));
+      if (i == last) return pchip_end_slope(width(last - 1), width(last - 2), del(last - 1), del(last - 2));
+      const double d0 = del(i - 1), d1 = del(i);
+      if (d0 * d1 <= 0.0) return 0.0;
+      const double w1 = 2.0 * width(i) + width(i - 1), w2 = width(i) + 2.0 * width(i - 1);
+      return (w1 + w2) / (w1 / d0 + w2 / d1);
+    };
+    const double y0 = pts[k - 1].second[j], y1 = pts[k].second[j];
+    const double m0 = slope(k - 1), m1 = slope(k);
+    // Cubic Hermite basis on [0, 1].
+    const double t2 = t * t, t3 = t2 * t;
+    out[j] = (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * h * m0 + (-2 * t3 + 3 * t2) * y1 + (t3 - t2) * h * m1;
+  }
+  return out;
 }
 
 namespace {
@@ -113,17 +148,29 @@ Selection select_model(const SelectionInput& in) {
   const auto n = static_cast<double>(in.z.size());
   const double log_n = std::log(n);
   const auto p_e = static_cast<double>(in.existing.cols());
+  const std::size_t m = in.candidates.size();
+  const bool calibrated = in.null.replicates > 0 && in.null.single_critical.size() == m;
+  s.calibrated_null = calibrated;
   s.observables = static_cast<std::size_t>(in.z.size());
   s.chi2_baseline = in.z.squaredNorm();
-  s.chi2_gap_critical = chi2_quantile(n, in.level);
+  s.chi2_gap_critical = calibrated ? in.null.gap_critical : chi2_quantile(n, in.level);
   s.gap = s.chi2_baseline > s.chi2_gap_critical;
   s.existing_fit = bounded_least_squares(in.existing, in.z, in.existing_bounds);
   s.bic_existing = s.existing_fit.chi2 + p_e * log_n;
-  s.existing_fits = s.existing_fit.chi2 <= chi2_quantile(n - p_e, in.level);
+  s.existing_critical = calibrated ? in.null.existing_critical : chi2_quantile(n - p_e, in.level);
+  s.existing_fits = s.existing_fit.chi2 <= s.existing_critical;
+  // Family-wise critical value of max_c D_c; uncalibrated: Bonferroni over the m candidates on
+  // the one-sided (chi-bar-square) tail, P(D_c > d) = P(chi2_1 > d) / 2 = (1 - level) / m.
+  if (calibrated) {
+    s.beyond_critical = in.null.beyond_critical;
+  } else {
+    const double q = normal_quantile(1.0 - (1.0 - in.level) / static_cast<double>(std::max<std::size_t>(m, 1)));
+    s.beyond_critical = q * q;
+  }
 
   const double fit_single = chi2_quantile(n - p_e - 1, in.level);
   const double fit_pair = chi2_quantile(n - p_e - 2, in.level);
-  for (std::size_t c = 0; c < in.candidates.size(); ++c) {
+  for (std::size_t c = 0; c < m; ++c) {
     const CandidateResponse& resp = in.candidates[c];
     CandidateScore cs;
     cs.index = c;
@@ -147,11 +194,12 @@ Selection select_model(const SelectionInput& in) {
     const bool at_bound = (std::abs(best_change - in.candidate_bounds[c].lo) <= 1e-9 * range) ||
                           (std::abs(best_change - in.candidate_bounds[c].hi) <= 1e-9 * range);
     cs.admissible = cs.signature_norm > 0.0 && cs.chi2_drop > 0.0 && best_change != 0.0 && !at_bound;
-    cs.fits = cs.admissible && best_chi2 <= fit_single;
+    cs.critical = calibrated ? in.null.single_critical[c] : fit_single;
+    cs.fits = cs.admissible && best_chi2 <= cs.critical;
     s.singles.push_back(cs);
   }
-  for (std::size_t a = 0; a < in.candidates.size(); ++a)
-    for (std::size_t c = a + 1; c < in.candidates.size(); ++c) {
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t c = a + 1; c < m; ++c) {
       if (!s.singles[a].admissible && !s.singles[c].admissible) continue;
       const auto [lo_a, hi_a] = search_range(in.candidates[a], in.candidate_bounds[a]);
       const auto [lo_c, hi_c] = search_range(in.candidates[c], in.candidate_bounds[c]);
@@ -173,7 +221,9 @@ Selection select_model(const SelectionInput& in) {
       auto inside = [](double x, const Bounds1& b) { return x > b.lo && x < b.hi && x != 0.0; };
       ps.admissible = inside(ps.change_first, in.candidate_bounds[a]) && inside(ps.change_second, in.candidate_bounds[c]) &&
                       s.singles[a].signature_norm > 0 && s.singles[c].signature_norm > 0;
-      ps.fits = ps.admissible && ps.chi2 <= fit_pair;
+      const double pair_critical =
+          calibrated ? in.null.pair_critical(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c)) : fit_pair;
+      ps.fits = ps.admissible && ps.chi2 <= pair_critical;
       if (ps.admissible) s.pairs.push_back(ps);
     }
   std::sort(s.singles.begin(), s.singles.end(), [](const CandidateScore& x, const CandidateScore& y) {
@@ -192,10 +242,13 @@ Selection select_model(const SelectionInput& in) {
   const PairScore* best_pair = s.pairs.empty() ? nullptr : &s.pairs.front();
   const double best_single_bic = best ? best->bic : INFINITY;
   const double best_pair_bic = best_pair && best_pair->fits ? best_pair->bic : INFINITY;
-  const double best_bic = std::min(best_single_bic, best_pair_bic);
-  if (s.existing_fits && s.bic_existing - best_bic < in.strong_bic) {
+  // Drift against a missing effect: the nested test of the best admissible single candidate.
+  s.beyond_drop = best ? best->chi2_drop : 0.0;
+  s.beyond = best && s.beyond_drop > s.beyond_critical;
+  if (s.existing_fits && !s.beyond) {
     s.kind = VerdictKind::calibration_drift;
-    s.reason = "re-fitting the existing parameters closes the gap; no candidate is strongly better (BIC)";
+    s.reason = "re-fitting the existing parameters closes the gap; no candidate improves the fit significantly "
+               "(chi2 drop " + std::to_string(s.beyond_drop) + " <= " + std::to_string(s.beyond_critical) + ")";
     return s;
   }
   // A pair is preferred only with strong evidence over the best single effect (parsimony: a
@@ -223,7 +276,15 @@ Selection select_model(const SelectionInput& in) {
     }
     s.kind = VerdictKind::named;
     s.effects = {best->index};
-    s.reason = "one candidate fits within the noise with an admissible value and wins by BIC";
+    s.reason = "one candidate fits within the noise with an admissible value and wins by BIC (chi2 drop " +
+               std::to_string(s.beyond_drop) + ", critical " + std::to_string(s.beyond_critical) + ")";
+    return s;
+  }
+  if (s.existing_fits) {
+    // A candidate improves the fit significantly but does not itself fit within the noise, while
+    // the re-tuned existing parameters do: the simpler, adequate model.
+    s.kind = VerdictKind::calibration_drift;
+    s.reason = "re-fitting the existing parameters closes the gap; the significantly better candidate does not fit";
     return s;
   }
   s.kind = VerdictKind::unexplained;

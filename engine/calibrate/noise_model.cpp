@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
+
+#include "core/rng.hpp"
 
 namespace scree::calibrate {
 
@@ -42,30 +45,174 @@ Eigen::MatrixXd shrunk_covariance(const Eigen::MatrixXd& samples, double* lambda
   return out;
 }
 
+namespace {
+
+// C = S_seed (1 + 1/K) + C_repeats + diag(fixed), floored, as one place for make_noise_model and
+// the bootstrap replicates (which must re-estimate C exactly as the workflow does).
+Eigen::MatrixXd assemble_covariance(const Eigen::MatrixXd& seed_cov, std::size_t seeds, const Eigen::MatrixXd& repeat_cov,
+                                    const Eigen::VectorXd& fixed_variance) {
+  Eigen::MatrixXd c = seed_cov * (1.0 + 1.0 / static_cast<double>(seeds));
+  if (repeat_cov.size() > 0) c += repeat_cov;
+  c.diagonal() += fixed_variance;
+  // Floor: no observable may have zero variance (a flat quantile across seeds would otherwise
+  // weigh infinitely); 1e-9 of the largest variance, never below 1e-12.
+  const double floor = std::max(1e-12, 1e-9 * c.diagonal().maxCoeff());
+  for (Eigen::Index i = 0; i < c.rows(); ++i) c(i, i) = std::max(c(i, i), floor);
+  return c;
+}
+
+// Standard normal deviate by the Box-Muller transform (Box & Muller 1958, Ann. Math. Stat. 29:610).
+double standard_normal(Rng& rng) {
+  const double u1 = 1.0 - rng.uniform01(), u2 = rng.uniform01();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+// A symmetric square root of a covariance (eigenvalues clipped at 0: a shrunk S from K < n seeds
+// may be singular), for drawing N(0, cov).
+Eigen::MatrixXd covariance_root(const Eigen::MatrixXd& cov) {
+  if (cov.size() == 0) return cov;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov);
+  return eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * eig.eigenvectors().transpose();
+}
+
+double upper_quantile(std::vector<double> v, double level) {
+  if (v.empty()) return 0.0;
+  // The ceil(B level)-th order statistic (the empirical quantile; Davison & Hinkley 1997, eq. 4.11).
+  const auto k = static_cast<std::size_t>(std::ceil(level * static_cast<double>(v.size()))) - 1;
+  const auto at = std::min(k, v.size() - 1);
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(at), v.end());
+  return v[at];
+}
+
+}  // namespace
+
 NoiseModel make_noise_model(const Eigen::MatrixXd& baseline, const Eigen::MatrixXd& repeats,
                             const Eigen::VectorXd& default_sigma) {
   NoiseModel m;
   m.seeds = static_cast<std::size_t>(baseline.rows());
   m.mean = baseline.colwise().mean().transpose();
-  const Eigen::MatrixXd s_seed = shrunk_covariance(baseline, &m.shrinkage);
-  Eigen::MatrixXd c = s_seed * (1.0 + 1.0 / static_cast<double>(baseline.rows()));
+  m.seed_covariance = shrunk_covariance(baseline, &m.shrinkage);
+  // default_sigma is the fixed measurement part: with repeats it holds only the observables the
+  // repeats cannot inform (0 elsewhere).
+  m.fixed_variance = default_sigma.cwiseAbs2();
   if (repeats.rows() >= 2) {
-    c += shrunk_covariance(repeats);
+    m.repeat_covariance = shrunk_covariance(repeats);
     m.repeats = static_cast<std::size_t>(repeats.rows());
     m.source = "seeds+repeats";
   } else {
-    c.diagonal() += default_sigma.cwiseAbs2();
+    m.repeat_covariance.resize(0, 0);
     m.source = "seeds+default";
   }
-  // Floor: no observable may have zero variance (a flat quantile across seeds would otherwise
-  // weigh infinitely); 1e-9 of the largest variance, never below 1e-12.
-  const double floor = std::max(1e-12, 1e-9 * c.diagonal().maxCoeff());
-  for (Eigen::Index i = 0; i < c.rows(); ++i) c(i, i) = std::max(c(i, i), floor);
+  const Eigen::MatrixXd c = assemble_covariance(m.seed_covariance, m.seeds, m.repeat_covariance, m.fixed_variance);
   m.covariance = c;
   Eigen::LLT<Eigen::MatrixXd> llt(c);
   if (llt.info() != Eigen::Success) throw std::runtime_error("noise covariance is not positive definite");
   m.cholesky_l = llt.matrixL();
   return m;
+}
+
+NullCalibration calibrate_null(const NoiseModel& noise, const NullModelInput& in) {
+  NullCalibration out;
+  const Eigen::Index n = noise.covariance.rows();
+  const std::size_t k_seeds = noise.seeds, r_rep = noise.repeats;
+  const auto m = static_cast<std::size_t>(in.candidates.cols());
+  if (in.replicates == 0 || k_seeds < 2 || n == 0) return out;
+  const Eigen::MatrixXd seed_root = covariance_root(noise.seed_covariance);
+  const bool has_repeats = r_rep >= 2 && noise.repeat_covariance.size() > 0;
+  const Eigen::MatrixXd repeat_root = has_repeats ? covariance_root(noise.repeat_covariance) : Eigen::MatrixXd();
+  const Eigen::VectorXd fixed_sd = noise.fixed_variance.cwiseMax(0.0).cwiseSqrt();
+  Rng rng(in.seed * 0x2545f4914f6cdd1dULL + 77);
+  auto draw = [&](const Eigen::MatrixXd& root) {
+    Eigen::VectorXd g(n);
+    for (Eigen::Index i = 0; i < n; ++i) g[i] = standard_normal(rng);
+    return Eigen::VectorXd(root * g);
+  };
+  auto allowed = [&](std::size_t c, double b) { return (b > 0.0 && in.candidate_hi[c] > 0.0) || (b < 0.0 && in.candidate_lo[c] < 0.0); };
+
+  const std::size_t b_total = in.replicates;
+  std::vector<double> t0(b_total), te(b_total), tmax(b_total);
+  std::vector<std::vector<double>> tsingle(m, std::vector<double>(b_total)), dtwo(m, std::vector<double>(b_total));
+  std::vector<std::vector<double>> tpair(m * m);
+  for (std::size_t c = 0; c < m; ++c)
+    for (std::size_t d = c + 1; d < m; ++d) tpair[c * m + d].resize(b_total);
+  Eigen::MatrixXd seeds(static_cast<Eigen::Index>(k_seeds), n), reps(static_cast<Eigen::Index>(has_repeats ? r_rep : 0), n);
+  double sum_t0 = 0.0;
+  for (std::size_t b = 0; b < b_total; ++b) {
+    for (std::size_t k = 0; k < k_seeds; ++k) seeds.row(static_cast<Eigen::Index>(k)) = draw(seed_root).transpose();
+    Eigen::VectorXd measured = draw(seed_root) + fixed_sd.cwiseProduct(draw(Eigen::MatrixXd::Identity(n, n)));
+    Eigen::MatrixXd rep_cov(0, 0);
+    if (has_repeats) {
+      for (std::size_t k = 0; k < r_rep; ++k) reps.row(static_cast<Eigen::Index>(k)) = draw(repeat_root).transpose();
+      rep_cov = shrunk_covariance(reps);
+      measured += draw(repeat_root);
+    }
+    const Eigen::MatrixXd c = assemble_covariance(shrunk_covariance(seeds), k_seeds, rep_cov, noise.fixed_variance);
+    const Eigen::LLT<Eigen::MatrixXd> llt(c);
+    const Eigen::VectorXd r = measured - seeds.colwise().mean().transpose();
+    const Eigen::VectorXd z = llt.matrixL().solve(r);
+    t0[b] = z.squaredNorm();
+    sum_t0 += t0[b];
+    // Off the existing span (thin Q of the whitened existing signatures).
+    Eigen::MatrixXd q(n, 0);
+    if (in.existing.cols() > 0) {
+      const Eigen::MatrixXd a = llt.matrixL().solve(in.existing);
+      const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+      const Eigen::Index rank = qr.rank();
+      q = Eigen::MatrixXd(qr.householderQ()).leftCols(rank);
+    }
+    auto off_existing = [&](const Eigen::VectorXd& v) {
+      Eigen::VectorXd out = v;
+      if (q.cols() > 0) out -= q * (q.transpose() * v);
+      return out;
+    };
+    const Eigen::VectorXd ze = off_existing(z);
+    te[b] = ze.squaredNorm();
+    std::vector<Eigen::VectorXd> ac(m);
+    std::vector<double> gain(m, 0.0);
+    double best = 0.0;
+    for (std::size_t cand = 0; cand < m; ++cand) {
+      ac[cand] = off_existing(llt.matrixL().solve(Eigen::VectorXd(in.candidates.col(static_cast<Eigen::Index>(cand)))));
+      const double aa = ac[cand].squaredNorm();
+      double two_sided = 0.0;
+      if (aa > 1e-300) {
+        const double az = ac[cand].dot(ze);
+        two_sided = az * az / aa;
+        if (allowed(cand, az / aa)) gain[cand] = two_sided;
+      }
+      dtwo[cand][b] = two_sided;
+      tsingle[cand][b] = te[b] - gain[cand];
+      best = std::max(best, gain[cand]);
+    }
+    tmax[b] = best;
+    for (std::size_t c1 = 0; c1 < m; ++c1)
+      for (std::size_t c2 = c1 + 1; c2 < m; ++c2) {
+        // Sign-constrained least squares in two variables by its active sets: both free (when the
+        // signs are allowed), one alone, none.
+        double g = std::max(gain[c1], gain[c2]);
+        const double a11 = ac[c1].squaredNorm(), a22 = ac[c2].squaredNorm(), a12 = ac[c1].dot(ac[c2]);
+        const double det = a11 * a22 - a12 * a12;
+        if (det > 1e-12 * std::max(1e-300, a11 * a22)) {
+          const double y1 = ac[c1].dot(ze), y2 = ac[c2].dot(ze);
+          const double b1 = (a22 * y1 - a12 * y2) / det, b2 = (a11 * y2 - a12 * y1) / det;
+          if (allowed(c1, b1) && allowed(c2, b2)) g = std::max(g, b1 * y1 + b2 * y2);
+        }
+        tpair[c1 * m + c2][b] = te[b] - g;
+      }
+  }
+  out.replicates = b_total;
+  out.gap_critical = upper_quantile(t0, in.level);
+  out.gap_mean = sum_t0 / static_cast<double>(b_total);
+  out.existing_critical = upper_quantile(te, in.level);
+  out.existing_refute_critical = upper_quantile(te, in.refute_level);
+  out.beyond_critical = upper_quantile(tmax, in.level);
+  out.pair_critical = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+  for (std::size_t c = 0; c < m; ++c) {
+    out.single_critical.push_back(upper_quantile(tsingle[c], in.level));
+    out.interval_delta.push_back(upper_quantile(dtwo[c], in.level));
+    for (std::size_t d = c + 1; d < m; ++d)
+      out.pair_critical(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(d)) = upper_quantile(tpair[c * m + d], in.level);
+  }
+  return out;
 }
 
 double normal_quantile(double p) {

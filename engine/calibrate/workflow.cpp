@@ -147,12 +147,8 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
     for (Eigen::Index i = 0; i < n; ++i)
       if ((y_repeats.col(i).array() - mean[i]).abs().maxCoeff() > 0.0) sigma_default[i] = 0.0;
   }
-  NoiseModel noise = make_noise_model(y_base, y_repeats, sigma_default);
-  if (y_repeats.rows() >= 2) noise.covariance.diagonal() += sigma_default.cwiseAbs2();
-  {
-    Eigen::LLT<Eigen::MatrixXd> llt(noise.covariance);
-    noise.cholesky_l = llt.matrixL();
-  }
+  // With repeats, sigma_default keeps only what they cannot inform (the runout): a fixed part of C.
+  const NoiseModel noise = make_noise_model(y_base, y_repeats, sigma_default);
   rep.noise_source = noise.source;
   rep.noise_default_flagged = y_repeats.rows() < 2;
   rep.shrinkage = noise.shrinkage;
@@ -226,6 +222,22 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
   }
   in.candidates = responses;
   for (const Parameter& p : missing) in.candidate_bounds.push_back(p.bounds);
+  // The critical values under the estimated noise (parametric bootstrap, noise_model.hpp), with
+  // the raw signatures per unit: each replicate whitens them with its own C.
+  {
+    NullModelInput null_in;
+    null_in.existing.resize(n, static_cast<Eigen::Index>(existing.size()));
+    for (std::size_t k = 0; k < existing.size(); ++k) null_in.existing.col(static_cast<Eigen::Index>(k)) = existing[k].signature;
+    null_in.candidates.resize(n, static_cast<Eigen::Index>(missing.size()));
+    for (std::size_t k = 0; k < missing.size(); ++k) {
+      null_in.candidates.col(static_cast<Eigen::Index>(k)) = missing[k].signature;
+      null_in.candidate_lo.push_back(missing[k].bounds.lo);
+      null_in.candidate_hi.push_back(missing[k].bounds.hi);
+    }
+    null_in.level = options.level;
+    null_in.seed = options.first_seed;
+    in.null = calibrate_null(noise, null_in);
+  }
   const Selection sel = select_model(in);
   rep.chi2_before = sel.chi2_baseline;
   rep.chi2_critical = sel.chi2_gap_critical;
@@ -304,25 +316,11 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
   }
 
   // 6. Calibration: the effect (with its most similar existing parameter) on a small design.
-  JobSpec calibrated = base;
-  std::vector<const Candidate*> cal_effects;
-  if (sel.kind == VerdictKind::named) {
-    for (std::size_t e : sel.effects) cal_effects.push_back(missing[e].candidate);
-  } else if ((sel.kind == VerdictKind::ambiguous || sel.kind == VerdictKind::unexplained) && !sel.singles.empty() &&
-             sel.singles.front().admissible) {
-    cal_effects.push_back(missing[sel.singles.front().index].candidate);
-  }
-  if (sel.kind == VerdictKind::calibration_drift) {
-    for (std::size_t k = 0; k < existing.size(); ++k) {
-      const double v = existing[k].base_value + sel.existing_fit.change[static_cast<Eigen::Index>(k)];
-      existing[k].candidate->set(calibrated, base, v);
-      rep.calibrated.push_back({existing[k].candidate->id, existing[k].candidate->unit, "existing", existing[k].base_value, v,
-                                std::nullopt, std::nullopt, false});
-    }
-  } else if (!cal_effects.empty()) {
+  const auto calibrate_effects = [&](const std::vector<const Candidate*>& effects_in, JobSpec& out_spec,
+                                     std::vector<CalibratedParameter>& out_params) {
     // Design variables: the effect(s); a single effect also takes its most similar existing one.
     std::vector<const Parameter*> vars;
-    for (const Candidate* c : cal_effects)
+    for (const Candidate* c : effects_in)
       for (const Parameter& p : missing)
         if (p.candidate == c) vars.push_back(&p);
     std::vector<double> first_guess;
@@ -372,6 +370,12 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
     for (const Parameter* p : vars) design_candidates.push_back(p->candidate);
     if (similar) design_candidates.push_back(similar->candidate);
 
+    // The profile interval's Delta chi2: 3.84 (chi2_1) for a known C; under the estimated C the
+    // calibrated null's level quantile of the effect's one-parameter statistic.
+    double interval_delta = 3.84;
+    if (sel.calibrated_null)
+      for (std::size_t k = 0; k < missing.size(); ++k)
+        if (&missing[k] == vars[0]) interval_delta = in.null.interval_delta[k];
     // Up to 2 passes: widen the effect's range once when the optimum sits at its upper edge.
     SurfaceFit fit;
     for (int pass = 0; pass < 2; ++pass) {
@@ -400,7 +404,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
                                            runs.begin() + static_cast<std::ptrdiff_t>((i + 1) * rep.seeds.size()));
         means.row(static_cast<Eigen::Index>(i)) = observe_all(layout, r).colwise().mean();
       }
-      fit = fit_response_surface(design, means, lo, hi, rep.measured, noise);  // d <= 2 by construction
+      fit = fit_response_surface(design, means, lo, hi, rep.measured, noise, interval_delta);  // d <= 2 by construction
       const Candidate& c0 = *design_candidates[0];
       const bool upper_edge = std::abs(fit.optimum[0] - hi[0]) < 1e-12 * std::max(1.0, std::abs(hi[0]));
       const bool lower_edge = std::abs(fit.optimum[0] - lo[0]) < 1e-12 * std::max(1.0, std::abs(lo[0]));
@@ -413,7 +417,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
       break;
     }
     for (std::size_t k = 0; k < design_candidates.size() && k < fit.optimum.size(); ++k) {
-      design_candidates[k]->set(calibrated, base, fit.optimum[k]);
+      design_candidates[k]->set(out_spec, base, fit.optimum[k]);
       CalibratedParameter cp{design_candidates[k]->id, design_candidates[k]->unit, k < vars.size() ? "effect" : "existing",
                              k < vars.size() ? vars[k]->base_value : similar->base_value, fit.optimum[k], std::nullopt,
                              std::nullopt, fit.at_edge && k == 0};
@@ -421,8 +425,54 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
         cp.interval_lo = fit.interval_lo;
         cp.interval_hi = fit.interval_hi;
       }
-      rep.calibrated.push_back(cp);
+      out_params.push_back(cp);
     }
+  };
+  // 7. Validation with fresh seeds: the fitted model's chi2 and its critical value under the
+  // calibrated null (the fitted model's chi2: existing, + the effect, + the pair).
+  struct Validation {
+    std::vector<DepositCurves> runs;
+    Eigen::VectorXd mean;
+    double chi2 = 0.0, critical = 0.0;
+  };
+  const auto validate = [&](const JobSpec& spec, const std::vector<const Candidate*>& effects_in) {
+    Validation v;
+    v.runs = sims.run(with_seeds(spec, rep.validation_seeds));
+    v.mean = observe_all(layout, v.runs).colwise().mean().transpose();
+    v.chi2 = noise.whiten(Eigen::VectorXd(rep.measured - v.mean)).squaredNorm();
+    const double k_fit = static_cast<double>(existing.size() + effects_in.size());
+    v.critical = chi2_quantile(static_cast<double>(n) - k_fit, options.level);
+    if (sel.calibrated_null) {
+      std::vector<std::size_t> fitted;
+      for (const Candidate* c : effects_in)
+        for (std::size_t k = 0; k < missing.size(); ++k)
+          if (missing[k].candidate == c) fitted.push_back(k);
+      if (fitted.empty()) v.critical = in.null.existing_critical;
+      else if (fitted.size() == 1) v.critical = in.null.single_critical[fitted[0]];
+      else
+        v.critical = in.null.pair_critical(static_cast<Eigen::Index>(std::min(fitted[0], fitted[1])),
+                                           static_cast<Eigen::Index>(std::max(fitted[0], fitted[1])));
+    }
+    return v;
+  };
+
+  JobSpec calibrated = base;
+  std::vector<const Candidate*> cal_effects;
+  if (sel.kind == VerdictKind::named) {
+    for (std::size_t e : sel.effects) cal_effects.push_back(missing[e].candidate);
+  } else if ((sel.kind == VerdictKind::ambiguous || sel.kind == VerdictKind::unexplained) && !sel.singles.empty() &&
+             sel.singles.front().admissible) {
+    cal_effects.push_back(missing[sel.singles.front().index].candidate);
+  }
+  if (sel.kind == VerdictKind::calibration_drift) {
+    for (std::size_t k = 0; k < existing.size(); ++k) {
+      const double v = existing[k].base_value + sel.existing_fit.change[static_cast<Eigen::Index>(k)];
+      existing[k].candidate->set(calibrated, base, v);
+      rep.calibrated.push_back({existing[k].candidate->id, existing[k].candidate->unit, "existing", existing[k].base_value, v,
+                                std::nullopt, std::nullopt, false});
+    }
+  } else if (!cal_effects.empty()) {
+    calibrate_effects(cal_effects, calibrated, rep.calibrated);
   }
 
   // 6-7. Validation at the optimum with fresh seeds, and the gap metrics.
@@ -432,21 +482,55 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
   rep.after_mean = noise.mean;
   rep.gap_after = rep.gap_before;
   rep.after_curves = rep.before_curves;
-  rep.calibrated_spec = to_json(calibrated);
   if (!rep.calibrated.empty()) {
     rep.validated = true;
     stage("validation");
-    const std::vector<DepositCurves> after_runs = sims.run(with_seeds(calibrated, rep.validation_seeds));
-    rep.after_mean = observe_all(layout, after_runs).colwise().mean().transpose();
-    rep.chi2_after = noise.whiten(Eigen::VectorXd(rep.measured - rep.after_mean)).squaredNorm();
-    const double k_fit = static_cast<double>(existing.size() + cal_effects.size());
-    rep.chi2_after_critical = chi2_quantile(static_cast<double>(n) - k_fit, options.level);
-    rep.after_curves = curve_bands(layout, after_runs);
-    rep.gap_after = gap_metrics(experiment.deposit, after_runs);
+    Validation v = validate(calibrated, cal_effects);
+    // "Calibration drift" claims that re-tuning the existing parameters closes the gap; the
+    // screen judged that on the linearised model, the simulator must agree. When the re-tuned
+    // spec's validation chi2 is beyond the existing-only fit's 99 % quantile (strong evidence,
+    // not a 1-in-20 miss), the existing-only model is refuted: the best admissible candidate is
+    // calibrated and validated on the same fresh seeds, and named when it validates and
+    // improves significantly on the re-tuned spec (the nested test's critical value); when
+    // neither validates, nothing in the model or the library closes the gap.
+    const double refute = sel.calibrated_null ? in.null.existing_refute_critical
+                                              : chi2_quantile(static_cast<double>(n - in.existing.cols()), 0.99);
+    if (rep.kind == VerdictKind::calibration_drift && v.chi2 > refute) {
+      const CandidateScore* top = !sel.singles.empty() && sel.singles.front().admissible ? &sel.singles.front() : nullptr;
+      std::optional<Validation> vc;
+      JobSpec candidate_spec = base;
+      std::vector<CalibratedParameter> candidate_params;
+      if (top) {
+        stage("calibration");
+        calibrate_effects({missing[top->index].candidate}, candidate_spec, candidate_params);
+        stage("validation");
+        vc = validate(candidate_spec, {missing[top->index].candidate});
+      }
+      if (vc && vc->chi2 <= vc->critical && v.chi2 - vc->chi2 > sel.beyond_critical) {
+        rep.kind = VerdictKind::named;
+        rep.effects = {missing[top->index].candidate->id};
+        rep.reason = "the re-tuned existing parameters do not validate (chi2 " + std::to_string(v.chi2) + " > " +
+                     std::to_string(refute) + "); the calibrated candidate does and is significantly better";
+        cal_effects = {missing[top->index].candidate};
+        calibrated = candidate_spec;
+        rep.calibrated = candidate_params;
+        v = *vc;
+      } else if (!vc || vc->chi2 > vc->critical) {
+        rep.kind = VerdictKind::unexplained;
+        rep.reason = "the re-tuned existing parameters do not validate (chi2 " + std::to_string(v.chi2) + " > " +
+                     std::to_string(refute) + ") and no candidate does";
+      }
+    }
+    rep.after_mean = v.mean;
+    rep.chi2_after = v.chi2;
+    rep.chi2_after_critical = v.critical;
+    rep.after_curves = curve_bands(layout, v.runs);
+    rep.gap_after = gap_metrics(experiment.deposit, v.runs);
     // The linear screen cannot see a strongly non-linear effect fit: a calibrated candidate that
-    // validates within the noise and beats the existing-only fit by strong evidence is named.
+    // validates within the noise and improves on the existing-only fit significantly (the
+    // screen's nested test and family-wise critical value) is named.
     if (rep.kind == VerdictKind::unexplained && !cal_effects.empty() && rep.chi2_after <= rep.chi2_after_critical &&
-        sel.bic_existing - (rep.chi2_after + k_fit * std::log(static_cast<double>(n))) >= in.strong_bic) {
+        sel.existing_fit.chi2 - rep.chi2_after > sel.beyond_critical) {
       rep.kind = VerdictKind::named;
       rep.effects = {cal_effects[0]->id};
       rep.reason = "the calibrated candidate validates within the noise (the linear screen alone did not)";
@@ -454,6 +538,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
   } else {
     rep.chi2_after = rep.chi2_before;
   }
+  rep.calibrated_spec = to_json(calibrated);
   if (rep.gap_before.w1_m.contains("all") && rep.gap_after.w1_m.contains("all")) {
     const SeedStat& b = rep.gap_before.w1_m.at("all");
     const SeedStat& a = rep.gap_after.w1_m.at("all");

@@ -9,6 +9,7 @@
 // (SCREE_CAL_TRIALS=N trials per cell; skipped when unset).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -147,28 +148,42 @@ TEST(CalibrationTrials, OneTrialReport) {
   std::cout << j.dump(1) << "\n";
 }
 
-// The numbers of docs/calibration.md. SCREE_CAL_TRIALS=200 gives the published matrix.
+// The numbers of docs/calibration.md: SCREE_CAL_TRIALS=N trials per hidden-effect and control
+// row, SCREE_CAL_BASELINE_TRIALS (default max(N, 100)) for the baseline-only row, so that a 5 %
+// false-alarm rate is resolved. Prints the matrix, then each rate the issue sets a target for
+// with its exact 95 % interval (Clopper-Pearson), and the wall time of each row.
 TEST(CalibrationTrials, ConfusionMatrix) {
   const char* env = std::getenv("SCREE_CAL_TRIALS");
   if (env == nullptr) GTEST_SKIP() << "set SCREE_CAL_TRIALS=N to measure the confusion matrix";
   const int n = std::atoi(env);
+  const char* env_base = std::getenv("SCREE_CAL_BASELINE_TRIALS");
+  const int n_base = env_base ? std::atoi(env_base) : std::max(n, 100);
   const std::vector<std::string> kinds = {"named", "ambiguous", "unexplained", "no_discrepancy", "calibration_drift"};
   std::cout << "| hidden effect | size | trials | truth named or in pair | wrong named | named | ambiguous | unexplained | "
                "no_discrepancy | calibration_drift | value in 95 % interval | gap shrank | held-out W1 reduction >= 50 % |\n"
                "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  auto row = [&](const std::string& label, const std::string& size, const Trial& proto, std::uint64_t first) {
-    const Tally t = run_cell(proto, n, first);
-    std::cout << "| " << label << " | " << size << " | " << t.trials << " | " << t.truth << " | " << t.wrong;
-    for (const auto& k : kinds) std::cout << " | " << (t.verdicts.count(k) ? t.verdicts.at(k) : 0);
-    std::cout << " | " << t.interval << " | " << t.shrank << " | " << t.holdout_half << " |\n" << std::flush;
+  struct Row {
+    std::string label, size;
+    Tally t;
+    double seconds = 0.0;
   };
-  row("none (baseline only)", "–", Trial{}, 10000);
+  std::vector<Row> rows;
+  auto row = [&](const std::string& label, const std::string& size, const Trial& proto, int trials, std::uint64_t first) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Tally t = run_cell(proto, trials, first);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "| " << label << " | " << size << " | " << t.trials << " | " << t.truth << " | " << t.wrong;
+    for (const auto& k : kinds) std::cout << " | " << t.count(k);
+    std::cout << " | " << t.interval << " | " << t.shrank << " | " << t.holdout_half << " |\n" << std::flush;
+    rows.push_back({label, size, t, seconds});
+  };
+  row("none (baseline only)", "–", Trial{}, n_base, 10000);
   Trial drift;
   drift.drift = "base_friction";
-  row("base_friction +20 % (existing)", "–", drift, 20000);
+  row("base_friction +20 % (existing)", "–", drift, n, 20000);
   Trial outside;
   outside.outside_effect = true;
-  row("sill at x = 0.8 m (outside library)", "–", outside, 30000);
+  row("sill at x = 0.8 m (outside library)", "–", outside, n, 30000);
   std::uint64_t first = 40000;
   for (const char* id : {"rolling_resistance", "base_rolling_resistance", "cohesion", "released_mass", "air_drag"}) {
     const auto d = testing::detectable_change(id);
@@ -187,9 +202,29 @@ TEST(CalibrationTrials, ConfusionMatrix) {
       first += 1000;
       char label[64];
       std::snprintf(label, sizeof label, "%gx (%.3g)", size, t.value);
-      row(id, label, t, first);
+      row(id, label, t, n, first);
     }
   }
+  // Rates with their exact 95 % intervals.
+  auto rate = [](int x, int trials) {
+    const auto [lo, hi] = testing::clopper_pearson(x, trials);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%d / %d = %.1f %% [%.1f, %.1f]", x, trials, 100.0 * x / std::max(trials, 1), 100.0 * lo,
+                  100.0 * hi);
+    return std::string(buf);
+  };
+  std::cout << "\n| row | false alarm (not no_discrepancy) | truth named or in pair | wrong named | held-out W1 -50 % | "
+               "value in interval (of truth named) | seconds |\n|---|---|---|---|---|---|---|\n";
+  int wrong = 0, all = 0;
+  for (const Row& r : rows) {
+    wrong += r.t.wrong;
+    all += r.t.trials;
+    std::cout << "| " << r.label << " " << r.size << " | " << rate(r.t.trials - r.t.count("no_discrepancy"), r.t.trials)
+              << " | " << rate(r.t.truth, r.t.trials) << " | " << rate(r.t.wrong, r.t.trials) << " | "
+              << rate(r.t.holdout_half, r.t.trials) << " | " << rate(r.t.interval, std::max(r.t.truth, 1)) << " | "
+              << r.seconds << " |\n";
+  }
+  std::cout << "\nconfident wrong naming over all rows: " << rate(wrong, all) << "\n";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "calibrate/experiment.hpp"
 #include "calibrate/model_selection.hpp"
@@ -11,6 +12,7 @@
 #include "calibrate/observables_vector.hpp"
 #include "calibrate/response_surface.hpp"
 #include "synthetic_experiment.hpp"
+#include "trial_runner.hpp"
 
 namespace scree::calibrate {
 namespace {
@@ -120,6 +122,157 @@ TEST(ModelSelection, VerdictsOnHandMadeSignatures) {
   Eigen::VectorXd odd(12);
   for (int i = 0; i < 12; ++i) odd[i] = (i % 3 == 0 ? 4.0 : -2.0);
   EXPECT_EQ(select_model(t.input(t.small_noise() - 2.5 * t.c2 + odd, false)).kind, VerdictKind::unexplained);
+}
+
+TEST(ModelSelection, ACandidateSignificantlyBeyondDriftIsNamedEvenWhenDriftFits) {
+  // Existing-only fits within the noise, but c2 lowers chi2 by 7: beyond the family-wise critical
+  // value of the nested test (2 one-sided candidates, Bonferroni: 3.84), short of the old rule's
+  // "strong" BIC evidence (6 + ln 12 = 8.5). A pure drift (3 e1) stays drift.
+  const Toy t;
+  const Eigen::VectorXd c2_perp = remove_span(Eigen::MatrixXd(t.e1), t.c2);
+  const double beta = std::sqrt(7.0) / c2_perp.norm();
+  const Selection s = select_model(t.input(t.small_noise() + 3.0 * t.e1 + beta * t.c2, false));
+  EXPECT_TRUE(s.existing_fits);
+  EXPECT_NEAR(s.beyond_critical, 3.84, 0.01);
+  EXPECT_GT(s.beyond_drop, s.beyond_critical);
+  EXPECT_LT(s.beyond_drop, 6.0 + std::log(12.0));
+  ASSERT_EQ(s.kind, VerdictKind::named);
+  EXPECT_EQ(s.effects, std::vector<std::size_t>{1u});
+  const Selection d = select_model(t.input(t.small_noise() + 3.0 * t.e1, false));
+  EXPECT_EQ(d.kind, VerdictKind::calibration_drift);
+  EXPECT_LT(d.beyond_drop, d.beyond_critical);
+}
+
+TEST(ModelSelection, UsesTheCalibratedCriticalValuesWhenGiven) {
+  const Toy t;
+  SelectionInput in = t.input(t.small_noise() + 0.5 * t.e1 + 2.0 * t.c2, false);
+  in.null.replicates = 1;
+  in.null.gap_critical = 1e6;  // a null under which this residual is ordinary
+  in.null.existing_critical = 1e6;
+  in.null.single_critical = {1e6, 1e6};
+  in.null.pair_critical = Eigen::MatrixXd::Constant(2, 2, 1e6);
+  in.null.beyond_critical = 1e6;
+  const Selection s = select_model(in);
+  EXPECT_TRUE(s.calibrated_null);
+  EXPECT_EQ(s.kind, VerdictKind::no_discrepancy);
+  EXPECT_DOUBLE_EQ(s.chi2_gap_critical, 1e6);
+}
+
+// The gap test's size when C is estimated from K = 6 seeds and the seed part dominates it: each
+// observable's variance then has 5 degrees of freedom and z_i^2 the tail of F(1, 5) rather than
+// chi2_1, so the chi2_n quantile rejects far too often; the bootstrap-calibrated critical value
+// brings the size back to about the level. (A mild common mode is included.)
+TEST(NullCalibration, RestoresTheGapTestSizeWithFewSeeds) {
+  Rng rng(17);
+  const Eigen::Index n = 8;
+  const std::size_t k_seeds = 6;
+  Eigen::VectorXd common(n), own(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    common[i] = 0.005;
+    own[i] = 0.02 * (1.0 + 0.1 * static_cast<double>(i));
+  }
+  const Eigen::VectorXd meas_sd = Eigen::VectorXd::Constant(n, 0.005);
+  auto seed_draw = [&] {
+    const double g = testing::normal(rng);
+    Eigen::VectorXd y(n);
+    for (Eigen::Index i = 0; i < n; ++i) y[i] = common[i] * g + own[i] * testing::normal(rng);
+    return y;
+  };
+  const int experiments = 300;
+  int reject_nominal = 0, reject_calibrated = 0;
+  double sum_critical = 0.0;
+  for (int e = 0; e < experiments; ++e) {
+    Eigen::MatrixXd base(static_cast<Eigen::Index>(k_seeds), n);
+    for (std::size_t k = 0; k < k_seeds; ++k) base.row(static_cast<Eigen::Index>(k)) = seed_draw().transpose();
+    Eigen::VectorXd measured = seed_draw();
+    for (Eigen::Index i = 0; i < n; ++i) measured[i] += meas_sd[i] * testing::normal(rng);
+    const NoiseModel m = make_noise_model(base, Eigen::MatrixXd(0, n), meas_sd);
+    const double t0 = m.whiten(Eigen::VectorXd(measured - m.mean)).squaredNorm();
+    NullModelInput in;
+    in.existing = Eigen::MatrixXd(n, 0);
+    in.candidates = Eigen::MatrixXd(n, 0);
+    in.replicates = 400;
+    in.seed = static_cast<std::uint64_t>(e + 1);
+    const NullCalibration c = calibrate_null(m, in);
+    ASSERT_EQ(c.replicates, 400u);
+    sum_critical += c.gap_critical;
+    reject_nominal += t0 > chi2_quantile(static_cast<double>(n), 0.95);
+    reject_calibrated += t0 > c.gap_critical;
+  }
+  const double nominal = reject_nominal / static_cast<double>(experiments);
+  const double calibrated = reject_calibrated / static_cast<double>(experiments);
+  SCOPED_TRACE("size nominal " + std::to_string(nominal) + ", calibrated " + std::to_string(calibrated) +
+               ", mean calibrated critical " + std::to_string(sum_critical / experiments));
+  EXPECT_GT(sum_critical / experiments, chi2_quantile(static_cast<double>(n), 0.95));
+  EXPECT_GT(nominal, 0.09);
+  EXPECT_LT(calibrated, 0.09);
+  EXPECT_LT(calibrated, nominal);
+  std::cout << "gap test size with K = 6 seeds: chi2_n " << nominal << ", calibrated " << calibrated << "\n";
+}
+
+TEST(NullCalibration, MatchesChiSquareWhenTheNoiseIsKnown) {
+  // Many seeds of independent noise: C is nearly exact and every statistic is nearly chi2 (the
+  // existing fit removes 1 dof, a one-sided candidate beyond it is chi-bar-square).
+  Rng rng(3);
+  const Eigen::Index n = 10;
+  Eigen::MatrixXd base(200, n);
+  for (Eigen::Index k = 0; k < base.rows(); ++k)
+    for (Eigen::Index i = 0; i < n; ++i) base(k, i) = 0.1 * testing::normal(rng);
+  const NoiseModel m = make_noise_model(base, Eigen::MatrixXd(0, n), Eigen::VectorXd::Constant(n, 0.1));
+  NullModelInput in;
+  in.existing = Eigen::MatrixXd::Constant(n, 1, 1.0);
+  in.candidates = Eigen::MatrixXd(n, 1);
+  for (Eigen::Index i = 0; i < n; ++i) in.candidates(i, 0) = static_cast<double>(i);
+  in.candidate_lo = {0.0};
+  in.candidate_hi = {1.0};
+  in.replicates = 2000;
+  const NullCalibration c = calibrate_null(m, in);
+  EXPECT_NEAR(c.gap_critical, chi2_quantile(10, 0.95), 1.0);
+  EXPECT_NEAR(c.gap_mean, 10.0, 0.3);
+  EXPECT_NEAR(c.existing_critical, chi2_quantile(9, 0.95), 1.0);
+  EXPECT_NEAR(c.beyond_critical, 2.71, 0.4);       // chi-bar-square: chi2_1 at 0.90
+  EXPECT_NEAR(c.interval_delta[0], 3.84, 0.5);     // two-sided chi2_1
+  EXPECT_NEAR(c.single_critical[0], chi2_quantile(9, 0.95), 1.2);  // one-sided: between 8 and 9 dof
+}
+
+TEST(CandidateResponse, ShapePreservingCubicFollowsACurvedResponse) {
+  // y = c^2 probed at 1, 2, 4, 8: at c = 3 straight lines give 10, pchip 9.04 (hand-computed
+  // Fritsch-Butland slopes 3.857 at 2 and 7.714 at 4), the truth 9.
+  CandidateResponse r;
+  for (double c : {1.0, 2.0, 4.0, 8.0}) {
+    r.changes.push_back(c);
+    r.deltas.push_back(Eigen::VectorXd::Constant(1, c * c));
+  }
+  EXPECT_NEAR(r.at(3.0)[0], 9.036, 0.001);
+  EXPECT_DOUBLE_EQ(r.at(4.0)[0], 16.0);
+  EXPECT_DOUBLE_EQ(r.at(20.0)[0], 64.0);  // held beyond the probes
+  r.linear = true;
+  EXPECT_DOUBLE_EQ(r.at(3.0)[0], 10.0);
+  // Monotone data with a plateau: no overshoot.
+  CandidateResponse step;
+  step.changes = {1.0, 2.0, 3.0};
+  for (double y : {1.0, 1.0, 5.0}) step.deltas.push_back(Eigen::VectorXd::Constant(1, y));
+  for (double c = 0.0; c <= 3.0; c += 0.05) {
+    EXPECT_GE(step.at(c)[0], -1e-12) << c;
+    EXPECT_LE(step.at(c)[0], 5.0 + 1e-12) << c;
+    if (c >= 1.0 && c <= 2.0) {
+      EXPECT_NEAR(step.at(c)[0], 1.0, 1e-12) << c;
+    }
+  }
+}
+
+TEST(ClopperPearson, MatchesPublishedIntervals) {
+  // Exact binomial intervals (e.g. the tables of Collett, Modelling Binary Data, 2003, or
+  // R's binom.test).
+  auto [lo, hi] = testing::clopper_pearson(2, 30);
+  EXPECT_NEAR(lo, 0.0082, 0.0002);
+  EXPECT_NEAR(hi, 0.2207, 0.0002);
+  std::tie(lo, hi) = testing::clopper_pearson(0, 30);
+  EXPECT_EQ(lo, 0.0);
+  EXPECT_NEAR(hi, 0.1157, 0.0002);
+  std::tie(lo, hi) = testing::clopper_pearson(5, 100);
+  EXPECT_NEAR(lo, 0.0164, 0.0002);
+  EXPECT_NEAR(hi, 0.1128, 0.0002);
 }
 
 TEST(CurveQuantile, InterpolatesLinearlyWithinTheWeighingBin) {

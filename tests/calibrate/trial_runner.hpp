@@ -1,8 +1,11 @@
 #pragma once
 // One hidden-effect trial on the stand-in: make "measured" data with an effect switched on (or a
 // control), start the workflow without it, and score what it says.
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "calibrate/standin_model.hpp"
 #include "calibrate/workflow.hpp"
@@ -83,6 +86,36 @@ inline std::optional<double> detectable_change(const std::string& id, bool gap_o
   for (const CandidateRow& row : o.report.candidates)
     if (row.id == id) return gap_only ? row.detectable_change : row.identifiable_change;
   return std::nullopt;
+}
+
+// The exact (Clopper & Pearson 1934, Biometrika 26:404) two-sided confidence interval of a
+// binomial rate from `successes` of `trials`: the p at which P(X >= x) resp. P(X <= x) is
+// (1 - level)/2, found by bisection on the binomial tail (summed in log space).
+inline double binomial_cdf(int x, int n, double p) {
+  if (x < 0) return 0.0;
+  if (x >= n) return 1.0;
+  if (p <= 0.0) return 1.0;
+  if (p >= 1.0) return 0.0;
+  double sum = 0.0;
+  for (int k = 0; k <= x; ++k)
+    sum += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) + k * std::log(p) +
+                    (n - k) * std::log1p(-p));
+  return std::min(1.0, sum);
+}
+
+inline std::pair<double, double> clopper_pearson(int successes, int trials, double level = 0.95) {
+  const double tail = 0.5 * (1.0 - level);
+  auto bisect = [](auto decreasing_in_p, double target) {  // the p with f(p) = target, f decreasing
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (decreasing_in_p(mid) > target ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const double lower = successes == 0 ? 0.0 : bisect([&](double p) { return binomial_cdf(successes - 1, trials, p); }, 1.0 - tail);
+  const double upper = successes == trials ? 1.0 : bisect([&](double p) { return binomial_cdf(successes, trials, p); }, tail);
+  return {lower, upper};
 }
 
 }  // namespace scree::calibrate::testing
