@@ -259,7 +259,10 @@ Selection select_model(const SelectionInput& in) {
     s.reason = "two effects together fit within the noise and beat every single effect strongly (BIC)";
     return s;
   }
-  if (best && best->fits) {
+  // A single effect is named only with evidence for it (the nested test) and when it is
+  // adequate (fits): a candidate that fits but lowers chi2 no more than chance would is no
+  // explanation of its own.
+  if (best && best->fits && s.beyond) {
     // Near-parallel rivals that fit about as well make the answer ambiguous.
     for (std::size_t k = 1; k < s.singles.size(); ++k) {
       const CandidateScore& r = s.singles[k];
@@ -288,7 +291,11 @@ Selection select_model(const SelectionInput& in) {
     return s;
   }
   s.kind = VerdictKind::unexplained;
-  s.reason = "no candidate (or pair) with an admissible value fits the gap within the noise";
+  s.reason = best && best->fits
+                 ? "the re-tuned existing parameters do not fit within the noise and the best candidate, which does, "
+                   "does not improve on them significantly (chi2 drop " + std::to_string(s.beyond_drop) + " <= " +
+                       std::to_string(s.beyond_critical) + ")"
+                 : "no candidate (or pair) with an admissible value fits the gap within the noise";
   return s;
 }
 

@@ -48,11 +48,11 @@ NoiseModel make_noise_model(const Eigen::MatrixXd& baseline, const Eigen::Matrix
 
 // The null distribution of the workflow's test statistics when C is *estimated* (issue 6, method
 // step 3). With C from K = 6 seeds (shrunk) the statistic |z|^2 is not chi^2_n: the seed part of
-// C has K - 1 degrees of freedom, and in its leading direction (every quantile moving with the
-// run's friction draw) |z|^2 has the heavy tail of Hotelling's T^2 (Hotelling 1931, Ann. Math.
+// C has K - 1 = 5 degrees of freedom, so where it dominates C an observable's z_i^2 has the tail
+// of F(1, 5) rather than chi^2_1 — the heavy tail of Hotelling's T^2 (Hotelling 1931, Ann. Math.
 // Stat. 2:360; (K - n)/(n (K - 1)) T^2 ~ F(n, K - n) needs K > n, here n = 17 > K, and the
 // shrinkage and the known measurement part have no closed form). The chi^2 quantile is then
-// anti-conservative. The null is calibrated instead by a parametric bootstrap of the noise model
+// anti-conservative: on 100 no-effect stand-in trials it rejected 12 (docs/calibration.md). The null is calibrated instead by a parametric bootstrap of the noise model
 // (Efron & Tibshirani 1993, An Introduction to the Bootstrap, ch. 16; Davison & Hinkley 1997,
 // Bootstrap Methods and their Application, sec. 4.2): the fitted model (S_seed, the repeat
 // covariance, the fixed variances) is taken as the truth; each replicate draws K seed vectors,
