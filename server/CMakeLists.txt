@@ -45,6 +45,12 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/embed_web.cmake)
 set(SCREE_WEB_ASSETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp)
 scree_embed_web(${SCREE_WEB_ASSETS_CPP} ${PROJECT_SOURCE_DIR}/web ${PROJECT_SOURCE_DIR}/examples)
 
+# Calibrations (POST /v1/calibrations) run the discrepancy workflow: the calibrate module is needed
+# even when a build directory's SCREE_MODULES predates it.
+if(NOT TARGET scree_calibrate)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/engine/calibrate ${CMAKE_BINARY_DIR}/engine/calibrate)
+endif()
+
 add_library(scree_server_lib STATIC
   options.cpp
   app.cpp
@@ -62,6 +68,8 @@ add_library(scree_server_lib STATIC
   store/job_store.cpp
   store/result_store.cpp
   store/experiment_store.cpp
+  store/calibration_store.cpp
+  store/spec_hash.cpp
   store/fault_vfs.cpp
   store/backup.cpp
   jobs/local_process_executor.cpp
@@ -82,6 +90,12 @@ add_library(scree_server_lib STATIC
   api/results_api.cpp
   api/runout_api.cpp
   api/experiments_api.cpp
+  api/calibration_json.cpp
+  api/calibrations_api.cpp
+  calibrations/calibration_request.cpp
+  calibrations/result_curves.cpp
+  calibrations/job_batch.cpp
+  calibrations/calibration_runner.cpp
   api/system_api.cpp
   api/validate_api.cpp
   api/web_api.cpp
@@ -91,7 +105,7 @@ add_library(scree_server_lib STATIC
 )
 target_include_directories(scree_server_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(scree_server_lib PUBLIC
-  scree_spec Boost::system SQLite::SQLite3 OpenSSL::Crypto Threads::Threads nlohmann_json::nlohmann_json)
+  scree_spec scree_calibrate Boost::system SQLite::SQLite3 OpenSSL::Crypto Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_definitions(scree_server_lib PRIVATE
   SCREE_SERVER_VERSION="${PROJECT_VERSION}"
   BOOST_BEAST_USE_STD_STRING_VIEW)

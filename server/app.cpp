@@ -13,12 +13,15 @@
 #include <vector>
 
 #include "api/routes.hpp"
+#include "calibrations/calibration_runner.hpp"
 #include "embedded_texts.hpp"
 #include "http/http_server.hpp"
 #include "jobs/local_process_executor.hpp"
 #include "jobs/slurm_executor.hpp"
+#include "store/calibration_store.hpp"
 #include "store/fault_vfs.hpp"
 #include "store/job_store.hpp"
+#include "store/spec_hash.hpp"
 #include "util/time.hpp"
 
 #ifndef SCREE_SIM_DEFAULT_PATH
@@ -139,6 +142,11 @@ int run_server(const ServerOptions& o) {
       }
     const int requeued = store->write([](Db& db) { return requeue_running(db, now_rfc3339()); });
     if (requeued > 0) log.info(std::to_string(requeued) + " job(s) that were running are queued again");
+    const int requeued_calibrations = store->write([](Db& db) { return requeue_running_calibrations(db, now_rfc3339()); });
+    if (requeued_calibrations > 0)
+      log.info(std::to_string(requeued_calibrations) + " calibration(s) that were running are queued again");
+    const int hashed = store->write([](Db& db) { return backfill_spec_hashes(db); });
+    if (hashed > 0) log.info("spec_hash computed for " + std::to_string(hashed) + " older job(s)");
   } catch (const DbError& e) {
     std::cerr << "scree-server: database " << o.db_path << ": " << e.what() << "\n";
     return 1;
@@ -149,6 +157,8 @@ int run_server(const ServerOptions& o) {
                   {o.workers, o.threads_per_job, o.progress_interval_s, 1.0});
   ApiContext ctx{*store, pool, metrics, log, keys, o.private_reads, std::string(openapi_text()),
                  std::string(experiment_schema_text()), SCREE_SERVER_VERSION};
+  CalibrationRunner calibrations(*store, pool, log);
+  ctx.calibrations = &calibrations;
   const Router router = make_router(ctx);
 
   boost::asio::io_context ioc(o.http_threads);
@@ -170,6 +180,7 @@ int run_server(const ServerOptions& o) {
     ioc.stop();
   });
   pool.start();
+  calibrations.start();
   http->start();
   const auto bound = http->local_endpoint();
   const std::string host = bound.address().is_v6() ? "[" + bound.address().to_string() + "]" : bound.address().to_string();
@@ -188,6 +199,7 @@ int run_server(const ServerOptions& o) {
   for (int i = 1; i < o.http_threads; ++i) threads.emplace_back([&] { ioc.run(); });
   ioc.run();
   for (std::thread& t : threads) t.join();
+  calibrations.stop();  // the running calibration goes back to the queue
   pool.stop();  // running jobs are interrupted and put back in the queue
   http.reset();
   store.reset();

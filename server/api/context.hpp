@@ -1,5 +1,6 @@
 #pragma once
-// What the API handlers share: the store, the worker pool, metrics, keys and limits.
+// What the API handlers share: the store, the worker pool, the calibration runner, metrics, keys
+// and limits.
 #include <string>
 
 #include "api/auth.hpp"
@@ -9,6 +10,8 @@
 #include "util/log.hpp"
 
 namespace scree::server {
+
+class CalibrationRunner;
 
 struct ApiContext {
   Store& store;
@@ -20,6 +23,7 @@ struct ApiContext {
   std::string openapi_text;            // schemas/openapi.json
   std::string experiment_schema_text;  // schemas/experiment.schema.json
   std::string version;
+  CalibrationRunner* calibrations = nullptr;  // notified when a calibration is queued or cancelled
 };
 
 }  // namespace scree::server

@@ -7,6 +7,7 @@
 #include "api/routes.hpp"
 #include "http/problem.hpp"
 #include "spec/job_spec_json.hpp"
+#include "store/spec_hash.hpp"
 #include "util/sha256.hpp"
 #include "util/time.hpp"
 
@@ -27,6 +28,7 @@ Response submit(const Request& req, ApiContext& ctx) {
   NewJob job;
   job.spec = to_json(*parsed.spec).dump();
   job.spec_sha256 = sha256_hex(job.spec);
+  job.spec_hash = spec_hash(to_json(*parsed.spec));
   job.name = parsed.spec->name;
   job.tags = parsed.spec->tags;
   for (const SpeciesSpec& s : parsed.spec->species) job.species.push_back({s.name, s.mass_kg});

@@ -55,6 +55,7 @@ Router make_router(ApiContext& ctx) {
   add_result_routes(router, ctx);
   add_runout_routes(router, ctx);
   add_experiment_routes(router, ctx);
+  add_calibration_routes(router, ctx);
   add_system_routes(router, ctx);
   add_validate_routes(router);
   add_web_routes(router);

@@ -56,9 +56,10 @@ InsertOutcome insert_job(Db& db, const NewJob& job, const std::string& now) {
     }
   }
   Statement ins = db.prepare(
-      "INSERT INTO jobs (name, status, spec, spec_sha256, idempotency_key, created_at, updated_at) "
-      "VALUES (?1, 'queued', ?2, ?3, ?4, ?5, ?5)");
+      "INSERT INTO jobs (name, status, spec, spec_sha256, idempotency_key, created_at, updated_at, spec_hash) "
+      "VALUES (?1, 'queued', ?2, ?3, ?4, ?5, ?5, ?6)");
   ins.bind(1, job.name).bind(2, job.spec).bind(3, job.spec_sha256).bind(4, job.idempotency_key).bind(5, now);
+  if (!job.spec_hash.empty()) ins.bind(6, job.spec_hash);
   ins.run();
   const std::int64_t id = db.last_insert_rowid();
   Statement tag = db.prepare("INSERT OR IGNORE INTO job_tags (job_id, tag) VALUES (?1, ?2)");
@@ -85,6 +86,15 @@ std::optional<JobRow> find_job(Db& db, std::int64_t id) {
   JobRow j = read_job(s);
   j.spec = s.text(18);
   return j;
+}
+
+std::optional<CachedJob> find_job_by_spec_hash(Db& db, const std::string& spec_hash) {
+  Statement s = db.prepare(
+      "SELECT id, status FROM jobs WHERE spec_hash = ?1 AND status IN ('succeeded', 'queued', 'running') "
+      "ORDER BY status = 'succeeded' DESC, CASE WHEN status = 'succeeded' THEN -id ELSE id END LIMIT 1");
+  s.bind(1, spec_hash);
+  if (!s.step()) return std::nullopt;
+  return CachedJob{s.int64(0), s.text(1)};
 }
 
 std::vector<JobRow> list_jobs(Db& db, const JobFilter& f) {

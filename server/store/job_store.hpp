@@ -52,6 +52,7 @@ struct NewJob {
   std::optional<std::string> idempotency_key;
   std::vector<std::string> tags;
   std::vector<SpeciesMass> species;
+  std::string spec_hash;  // the simulation's identity (store/spec_hash.hpp); empty: none
 };
 
 enum class InsertStatus { created, replayed, key_conflict };
@@ -63,6 +64,14 @@ struct InsertOutcome {
 InsertOutcome insert_job(Db& db, const NewJob& job, const std::string& now);
 
 std::optional<JobRow> find_job(Db& db, std::int64_t id);
+
+// The calibration cache: the job that computes this simulation (same spec_hash), preferring a
+// succeeded one (the newest), else one still queued or running (the oldest); nullopt when none.
+struct CachedJob {
+  std::int64_t id = 0;
+  std::string status;
+};
+std::optional<CachedJob> find_job_by_spec_hash(Db& db, const std::string& spec_hash);
 
 struct JobFilter {
   std::optional<std::string> status, name, tag;

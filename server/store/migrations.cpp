@@ -93,7 +93,48 @@ constexpr const char* kMigration2 = R"SQL(
 ALTER TABLE jobs ADD COLUMN slurm_job_id TEXT;
 )SQL";
 
-constexpr std::array<const char*, 2> kMigrations = {kMigration1, kMigration2};
+// 3: calibrations (POST /v1/calibrations) and the simulation cache: jobs.spec_hash identifies a
+// simulation (the canonical spec without name and tags, seed included; filled in by the server
+// for older rows), calibration_jobs links a calibration to the jobs it waited for.
+constexpr const char* kMigration3 = R"SQL(
+ALTER TABLE jobs ADD COLUMN spec_hash TEXT;
+CREATE INDEX jobs_by_spec_hash ON jobs (spec_hash, status);
+CREATE TABLE calibrations (
+  id INTEGER PRIMARY KEY AUTOINCREMENT,
+  name TEXT NOT NULL,
+  status TEXT NOT NULL CHECK (status IN ('queued', 'running', 'succeeded', 'failed', 'cancelled')),
+  experiment_id INTEGER NOT NULL REFERENCES experiments (id),
+  request TEXT NOT NULL,
+  request_sha256 TEXT NOT NULL,
+  idempotency_key TEXT UNIQUE,
+  created_at TEXT NOT NULL,
+  updated_at TEXT NOT NULL,
+  started_at TEXT,
+  finished_at TEXT,
+  attempts INTEGER NOT NULL DEFAULT 0,
+  cancel_requested INTEGER NOT NULL DEFAULT 0,
+  stage TEXT,
+  simulations_done INTEGER NOT NULL DEFAULT 0,
+  simulations_total INTEGER NOT NULL DEFAULT 0,
+  jobs_submitted INTEGER NOT NULL DEFAULT 0,
+  cache_hits INTEGER NOT NULL DEFAULT 0,
+  verdict TEXT,
+  report TEXT,
+  report_markdown TEXT,
+  report_files TEXT,
+  error TEXT,
+  revision INTEGER NOT NULL DEFAULT 1
+);
+CREATE INDEX calibrations_by_status ON calibrations (status, id);
+CREATE TABLE calibration_jobs (
+  calibration_id INTEGER NOT NULL REFERENCES calibrations (id),
+  job_id INTEGER NOT NULL REFERENCES jobs (id),
+  PRIMARY KEY (calibration_id, job_id)
+) WITHOUT ROWID;
+CREATE INDEX calibration_jobs_by_job ON calibration_jobs (job_id, calibration_id);
+)SQL";
+
+constexpr std::array<const char*, 3> kMigrations = {kMigration1, kMigration2, kMigration3};
 
 int user_version(Db& db) {
   Statement s = db.prepare("PRAGMA user_version");

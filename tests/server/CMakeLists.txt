@@ -31,6 +31,7 @@ add_executable(scree_server_tests
   failing_jobs_test.cpp
   deploy_test.cpp
   web_test.cpp
+  calibrations_errors_test.cpp
 )
 target_link_libraries(scree_server_tests PRIVATE scree_server_harness scree_server_lib GTest::gtest_main)
 add_dependencies(scree_server_tests scree-server scree-sim)
@@ -46,3 +47,9 @@ target_compile_definitions(scree_slurm_tests PRIVATE
   SCREE_SIM_PATH="$<TARGET_FILE:scree-sim>")
 add_dependencies(scree_slurm_tests scree-server scree-sim)
 gtest_discover_tests(scree_slurm_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS slurm)
+
+# POST /v1/calibrations end to end on a reduced DEM flume (a few dozen short scree-sim runs).
+add_executable(scree_calibration_server_tests calibrations_test.cpp)
+target_link_libraries(scree_calibration_server_tests PRIVATE scree_server_harness GTest::gtest_main)
+add_dependencies(scree_calibration_server_tests scree-server scree-sim)
+gtest_discover_tests(scree_calibration_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS slow)

@@ -4,9 +4,12 @@
 
 #include <filesystem>
 
+#include "store/calibration_store.hpp"
+#include "store/experiment_store.hpp"
 #include "store/job_store.hpp"
 #include "store/migrations.hpp"
 #include "store/result_store.hpp"
+#include "store/spec_hash.hpp"
 #include "store/store.hpp"
 
 namespace scree::server {
@@ -23,7 +26,7 @@ struct TempDb {
 
 NewJob job(const std::string& name, double large_kg, double small_kg, std::optional<std::string> key = {}) {
   return {name, "{\"name\":\"" + name + "\"}", "sha-" + name, std::move(key), {"t1"},
-          {{"large", large_kg}, {"small", small_kg}}};
+          {{"large", large_kg}, {"small", small_kg}}, ""};
 }
 
 TEST(Store, MigratesToTheCurrentVersionAndReopens) {
@@ -100,6 +103,115 @@ TEST(Store, RunoutFiltersBySpeciesFractionAndSorts) {
     return q.int64(0);
   });
   EXPECT_EQ(series_rows, 6);
+}
+
+}  // namespace
+}  // namespace scree::server
+
+namespace scree::server {
+namespace {
+
+TEST(CalibrationStore, SpecHashIgnoresNameAndTagsButNotTheSeed) {
+  const nlohmann::json a = {{"name", "a"}, {"tags", {"x"}}, {"run", {{"seed", 1}}}};
+  nlohmann::json b = a;
+  b["name"] = "b";
+  b["tags"] = {"y", "z"};
+  EXPECT_EQ(spec_hash(a), spec_hash(b));
+  b["run"]["seed"] = 2;
+  EXPECT_NE(spec_hash(a), spec_hash(b));
+}
+
+TEST(CalibrationStore, CacheLookupCancelAndRecovery) {
+  TempDb t;
+  Store s(t.path());
+  const std::string now = "2024-01-01T00:00:00.000Z";
+  NewJob first = job("sim", 1, 1);
+  first.spec_hash = "h1";
+  NewJob second = job("sim-again", 1, 1);
+  second.spec_hash = "h1";
+  const auto j1 = s.write([&](Db& db) { return insert_job(db, first, now); });
+  // A queued job is found (to be waited for) until a succeeded one exists.
+  auto hit = s.read([](Db& db) { return find_job_by_spec_hash(db, "h1"); });
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->id, j1.id);
+  EXPECT_EQ(hit->status, "queued");
+  const auto j2 = s.write([&](Db& db) { return insert_job(db, second, now); });
+  s.write([&](Db& db) {
+    claim_next_job(db, now);  // j1
+    claim_next_job(db, now);  // j2
+    complete_job(db, j2.id, "succeeded", std::nullopt, now);
+  });
+  hit = s.read([](Db& db) { return find_job_by_spec_hash(db, "h1"); });
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->id, j2.id);
+  EXPECT_EQ(hit->status, "succeeded");
+  EXPECT_FALSE(s.read([](Db& db) { return find_job_by_spec_hash(db, "h2"); }));
+
+  // Two calibrations share j1 (running); cancelling one leaves j1 to the other.
+  const auto experiment = s.write([&](Db& db) {
+    return insert_experiment(db, {0, "e", "lab", "2024-01-01", 1.0, "{}", now});
+  });
+  const auto c1 = s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "r1", std::string("k")}, now); });
+  const auto c2 = s.write([&](Db& db) { return insert_calibration(db, {"c2", experiment, "{}", "r2", std::nullopt}, now); });
+  EXPECT_EQ(s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "r1", std::string("k")}, now); }).status,
+            CalibrationInsertStatus::replayed);
+  EXPECT_EQ(s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "other", std::string("k")}, now); }).status,
+            CalibrationInsertStatus::key_conflict);
+  s.write([&](Db& db) {
+    EXPECT_EQ(claim_next_calibration(db, now)->id, c1.id);
+    EXPECT_EQ(claim_next_calibration(db, now)->id, c2.id);
+    link_calibration_job(db, c1.id, j1.id);
+    link_calibration_job(db, c1.id, j1.id);  // idempotent
+    link_calibration_job(db, c1.id, j2.id);
+    link_calibration_job(db, c2.id, j1.id);
+  });
+  EXPECT_EQ(s.read([&](Db& db) { return calibration_job_ids(db, c1.id); }), (std::vector<std::int64_t>{j1.id, j2.id}));
+  const auto cancel1 = s.write([&](Db& db) { return request_calibration_cancel(db, c1.id, now); });
+  EXPECT_EQ(cancel1.outcome, CalibrationCancelOutcome::cancel_requested);
+  EXPECT_TRUE(cancel1.jobs_to_cancel.empty());  // j1 is c2's too; j2 has finished
+  EXPECT_TRUE(s.read([&](Db& db) { return calibration_cancel_requested(db, c1.id); }));
+  const auto cancel2 = s.write([&](Db& db) { return request_calibration_cancel(db, c2.id, now); });
+  EXPECT_EQ(cancel2.jobs_to_cancel, std::vector<std::int64_t>{j1.id});  // c1 is being cancelled
+
+  // A crash: c1 (cancel pending) ends cancelled, c2 too; a plain running one is queued again.
+  const auto c3 = s.write([&](Db& db) { return insert_calibration(db, {"c3", experiment, "{}", "r3", std::nullopt}, now); });
+  s.write([&](Db& db) { claim_next_calibration(db, now); });
+  EXPECT_EQ(s.write([&](Db& db) { return requeue_running_calibrations(db, now); }), 1);
+  EXPECT_EQ(s.read([&](Db& db) { return find_calibration(db, c1.id); })->status, "cancelled");
+  const auto again = s.read([&](Db& db) { return find_calibration(db, c3.id); });
+  EXPECT_EQ(again->status, "queued");
+  EXPECT_EQ(again->attempts, 1);
+  // The runner's outcome; a finished calibration cannot be cancelled.
+  s.write([&](Db& db) {
+    claim_next_calibration(db, now);
+    complete_calibration(db, c3.id, {"succeeded", std::nullopt, "{\"kind\":\"named\"}", "{}", "# r", "{}"}, now);
+  });
+  const auto done = s.read([&](Db& db) { return find_calibration(db, c3.id); });
+  EXPECT_EQ(done->status, "succeeded");
+  EXPECT_EQ(done->attempts, 2);
+  EXPECT_EQ(done->progress.stage, std::optional<std::string>("done"));
+  EXPECT_EQ(s.read([&](Db& db) { return find_calibration_report(db, c3.id); })->report_markdown, "# r");
+  EXPECT_EQ(s.write([&](Db& db) { return request_calibration_cancel(db, c3.id, now); }).outcome,
+            CalibrationCancelOutcome::already_final);
+}
+
+}  // namespace
+}  // namespace scree::server
+
+namespace scree::server {
+namespace {
+
+TEST(CalibrationStore, OlderJobsGetTheirSpecHashAtStart) {
+  TempDb t;
+  Store s(t.path());
+  const auto old = s.write([](Db& db) { return insert_job(db, job("old", 1, 1), "2024-01-01T00:00:00.000Z"); });
+  EXPECT_FALSE(s.read([](Db& db) { return find_job_by_spec_hash(db, spec_hash(nlohmann::json{{"name", "other"}})); }));
+  EXPECT_EQ(s.write([](Db& db) { return backfill_spec_hashes(db); }), 1);
+  EXPECT_EQ(s.write([](Db& db) { return backfill_spec_hashes(db); }), 0);
+  // {"name":"old"} without its name is the same simulation as {"name":"other"}.
+  const auto hit = s.read([](Db& db) { return find_job_by_spec_hash(db, spec_hash(nlohmann::json{{"name", "other"}})); });
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->id, old.id);
 }
 
 }  // namespace

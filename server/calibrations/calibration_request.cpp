@@ -1,0 +1,226 @@
+#include "calibrations/calibration_request.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "calibrate/candidates.hpp"
+#include "calibrate/experiment.hpp"
+#include "spec/job_spec_json.hpp"
+
+namespace scree::server {
+
+namespace {
+
+using nlohmann::json;
+
+struct Parsed {
+  json normalised = json::object();
+  std::string experiment_name;
+  CalibrationInputs inputs;
+  FieldErrors errors;
+};
+
+void prefixed(FieldErrors& out, const std::string& prefix, const FieldErrors& in) {
+  for (const FieldError& e : in) out.push_back({prefix + e.pointer, e.message});
+}
+
+// A stored experiment that the workflow can read, or errors at `pointer`.
+std::optional<calibrate::MeasuredExperiment> experiment_at(const json& body, const std::string& key,
+                                                           const std::string& pointer, const ExperimentLookup& lookup,
+                                                           FieldErrors& errors, std::int64_t& id) {
+  const auto it = body.find(key);
+  if (it == body.end()) {
+    errors.push_back({pointer, "is required (the id of a stored experiment, POST /v1/experiments)"});
+    return std::nullopt;
+  }
+  if (!it->is_number_integer() || it->get<std::int64_t>() <= 0) {
+    errors.push_back({pointer, "must be a positive integer (an experiment id)"});
+    return std::nullopt;
+  }
+  id = it->get<std::int64_t>();
+  const std::optional<json> doc = lookup(id);
+  if (!doc) {
+    errors.push_back({pointer, "no experiment " + std::to_string(id)});
+    return std::nullopt;
+  }
+  calibrate::ExperimentParse e = calibrate::parse_experiment(*doc);
+  if (!e.experiment) {
+    for (const FieldError& f : e.errors)
+      errors.push_back({pointer, "experiment " + std::to_string(id) + " cannot be calibrated against: " +
+                                     (f.pointer.empty() ? "(document)" : f.pointer) + ": " + f.message});
+    return std::nullopt;
+  }
+  return e.experiment;
+}
+
+std::optional<JobSpec> spec_at(const json& body, const std::string& key, const std::string& pointer, FieldErrors& errors) {
+  const auto it = body.find(key);
+  if (it == body.end()) {
+    errors.push_back({pointer, "is required (the baseline job spec, schemas/job.schema.json)"});
+    return std::nullopt;
+  }
+  ParseResult parsed = parse_job_spec(*it);
+  prefixed(errors, pointer, parsed.errors);
+  return parsed.spec;
+}
+
+// An integer member in [lo, hi]; `fallback` when absent.
+std::int64_t integer_at(const json& body, const std::string& key, std::int64_t lo, std::int64_t hi, std::int64_t fallback,
+                        FieldErrors& errors) {
+  const auto it = body.find(key);
+  if (it == body.end()) return fallback;
+  if (!it->is_number_integer() || it->get<std::int64_t>() < lo || it->get<std::int64_t>() > hi) {
+    errors.push_back({"/" + key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi)});
+    return fallback;
+  }
+  return it->get<std::int64_t>();
+}
+
+Parsed parse(const json& body, const ExperimentLookup& lookup) {
+  Parsed p;
+  FieldErrors& errors = p.errors;
+  if (!body.is_object()) {
+    errors.push_back({"", "must be an object {experiment_id, base, ...}"});
+    return p;
+  }
+  static const std::set<std::string> known = {"name",           "experiment_id",   "base",           "candidates",
+                                              "seeds",          "first_seed",      "validation_seed", "probe_multiples",
+                                              "design_levels",  "existing_levels", "default_noise",  "holdouts"};
+  for (const auto& [key, value] : body.items())
+    if (!known.contains(key)) errors.push_back({"/" + key, "unknown member"});
+
+  CalibrationInputs& in = p.inputs;
+  std::int64_t experiment_id = 0;
+  if (auto e = experiment_at(body, "experiment_id", "/experiment_id", lookup, errors, experiment_id)) in.experiment = *e;
+  if (auto s = spec_at(body, "base", "/base", errors)) in.base = *s;
+  p.experiment_name = in.experiment.name;
+
+  std::string name = "calibration against " + (in.experiment.name.empty() ? "experiment " + std::to_string(experiment_id) : in.experiment.name);
+  if (const auto it = body.find("name"); it != body.end()) {
+    if (!it->is_string() || it->get_ref<const std::string&>().empty() || it->get_ref<const std::string&>().size() > 200)
+      errors.push_back({"/name", "must be a string of 1 to 200 characters"});
+    else
+      name = it->get<std::string>();
+  }
+
+  calibrate::WorkflowOptions& o = in.options;
+  if (const auto it = body.find("candidates"); it != body.end()) {
+    if (!it->is_array()) {
+      errors.push_back({"/candidates", "must be an array of candidate ids"});
+    } else {
+      const std::vector<calibrate::Candidate> library = calibrate::candidate_library();
+      std::string ids;
+      for (const calibrate::Candidate& c : library) ids += (ids.empty() ? "" : ", ") + c.id;
+      std::set<std::string> seen;
+      for (std::size_t k = 0; k < it->size(); ++k) {
+        const json& c = (*it)[k];
+        const std::string pointer = "/candidates/" + std::to_string(k);
+        if (!c.is_string()) {
+          errors.push_back({pointer, "must be a candidate id (one of " + ids + ")"});
+          continue;
+        }
+        const std::string id = c.get<std::string>();
+        bool found = false;
+        for (const calibrate::Candidate& l : library) found = found || l.id == id;
+        if (!found) errors.push_back({pointer, "unknown candidate '" + id + "' (known: " + ids + ")"});
+        else if (seen.insert(id).second) o.candidates.push_back(id);
+      }
+    }
+  }
+  o.seeds = static_cast<std::size_t>(integer_at(body, "seeds", 2, 32, 6, errors));
+  o.first_seed = static_cast<std::uint64_t>(integer_at(body, "first_seed", 0, 1LL << 53, 1001, errors));
+  o.validation_seed = static_cast<std::uint64_t>(integer_at(body, "validation_seed", 0, 1LL << 53, 9001, errors));
+  o.design_levels = static_cast<std::size_t>(integer_at(body, "design_levels", 2, 9, 5, errors));
+  o.existing_levels = static_cast<std::size_t>(integer_at(body, "existing_levels", 1, 5, 3, errors));
+  if (const auto it = body.find("probe_multiples"); it != body.end()) {
+    if (!it->is_array() || it->empty() || it->size() > 8) {
+      errors.push_back({"/probe_multiples", "must be an array of 1 to 8 positive numbers (probe steps)"});
+    } else {
+      o.probe_multiples.clear();
+      for (std::size_t k = 0; k < it->size(); ++k) {
+        const json& m = (*it)[k];
+        if (!m.is_number() || !(m.get<double>() > 0.0) || !std::isfinite(m.get<double>()))
+          errors.push_back({"/probe_multiples/" + std::to_string(k), "must be a positive number"});
+        else
+          o.probe_multiples.push_back(m.get<double>());
+      }
+    }
+  }
+  if (const auto it = body.find("default_noise"); it != body.end()) {
+    if (!it->is_object()) {
+      errors.push_back({"/default_noise", "must be an object {quantile_m, runout_m, tail_percent}"});
+    } else {
+      for (const auto& [key, value] : it->items()) {
+        double* target = key == "quantile_m"     ? &o.default_noise.quantile_m
+                         : key == "runout_m"     ? &o.default_noise.runout_m
+                         : key == "tail_percent" ? &o.default_noise.tail_percent
+                                                 : nullptr;
+        if (!target) errors.push_back({"/default_noise/" + key, "unknown member"});
+        else if (!value.is_number() || !(value.get<double>() > 0.0) || !std::isfinite(value.get<double>()))
+          errors.push_back({"/default_noise/" + key, "must be a positive number"});
+        else
+          *target = value.get<double>();
+      }
+    }
+  }
+  json holdouts = json::array();
+  if (const auto it = body.find("holdouts"); it != body.end()) {
+    if (!it->is_array() || it->size() > 8) {
+      errors.push_back({"/holdouts", "must be an array of at most 8 {experiment_id, base}"});
+    } else {
+      for (std::size_t k = 0; k < it->size(); ++k) {
+        const json& h = (*it)[k];
+        const std::string pointer = "/holdouts/" + std::to_string(k);
+        if (!h.is_object()) {
+          errors.push_back({pointer, "must be an object {experiment_id, base}"});
+          continue;
+        }
+        for (const auto& [key, value] : h.items())
+          if (key != "experiment_id" && key != "base") errors.push_back({pointer + "/" + key, "unknown member"});
+        std::int64_t hid = 0;
+        auto e = experiment_at(h, "experiment_id", pointer + "/experiment_id", lookup, errors, hid);
+        auto s = spec_at(h, "base", pointer + "/base", errors);
+        if (e && s) {
+          in.holdouts.push_back({*e, *s});
+          holdouts.push_back({{"experiment_id", hid}, {"base", to_json(*s)}});
+        }
+      }
+    }
+  }
+  if (!errors.empty()) return p;
+  p.normalised = {{"name", name},
+                  {"experiment_id", experiment_id},
+                  {"base", to_json(in.base)},
+                  {"candidates", o.candidates},
+                  {"seeds", o.seeds},
+                  {"first_seed", o.first_seed},
+                  {"validation_seed", o.validation_seed},
+                  {"probe_multiples", o.probe_multiples},
+                  {"design_levels", o.design_levels},
+                  {"existing_levels", o.existing_levels},
+                  {"default_noise",
+                   {{"quantile_m", o.default_noise.quantile_m},
+                    {"runout_m", o.default_noise.runout_m},
+                    {"tail_percent", o.default_noise.tail_percent}}},
+                  {"holdouts", holdouts}};
+  return p;
+}
+
+}  // namespace
+
+CalibrationRequestParse parse_calibration_request(const nlohmann::json& body, const ExperimentLookup& experiments) {
+  Parsed p = parse(body, experiments);
+  CalibrationRequestParse out;
+  out.errors = std::move(p.errors);
+  out.experiment_name = p.experiment_name;
+  if (out.errors.empty()) out.normalised = std::move(p.normalised);
+  return out;
+}
+
+CalibrationInputs calibration_inputs(const nlohmann::json& normalised, const ExperimentLookup& experiments) {
+  Parsed p = parse(normalised, experiments);
+  throw_if_any(std::move(p.errors));
+  return std::move(p.inputs);
+}
+
+}  // namespace scree::server

@@ -1,0 +1,113 @@
+#pragma once
+// The calibrations table (POST /v1/calibrations) and calibration_jobs, the jobs each calibration
+// waited for: submission with Idempotency-Key, lookup, listing, the runner's claim / progress /
+// complete cycle, cancel and crash recovery. Functions take the Db of a Store::write or
+// Store::read call, so the caller decides the transaction.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "store/db.hpp"
+
+namespace scree::server {
+
+struct CalibrationProgress {
+  std::optional<std::string> stage;  // baseline, signatures, calibration, validation, holdouts, report
+  std::int64_t simulations_done = 0;   // distinct simulations requested so far that have finished
+  std::int64_t simulations_total = 0;  // distinct simulations requested so far (grows stage by stage)
+  std::int64_t jobs_submitted = 0;     // of those, new jobs queued for this calibration
+  std::int64_t cache_hits = 0;         // of those, served by an existing job with the same spec_hash
+};
+
+struct CalibrationRow {
+  std::int64_t id = 0;
+  std::string name;
+  std::string status;
+  std::int64_t experiment_id = 0;
+  std::string request;  // the normalised request JSON text (empty when not selected)
+  std::string created_at, updated_at;
+  std::optional<std::string> started_at, finished_at;
+  int attempts = 0;
+  bool cancel_requested = false;
+  CalibrationProgress progress;
+  std::optional<std::string> verdict;  // JSON text of the verdict summary, when succeeded
+  std::optional<std::string> error;
+  std::int64_t revision = 1;
+};
+
+struct NewCalibration {
+  std::string name;
+  std::int64_t experiment_id = 0;
+  std::string request;  // normalised JSON text
+  std::string request_sha256;
+  std::optional<std::string> idempotency_key;
+};
+
+enum class CalibrationInsertStatus { created, replayed, key_conflict };
+struct CalibrationInsertOutcome {
+  CalibrationInsertStatus status = CalibrationInsertStatus::created;
+  std::int64_t id = 0;
+};
+
+CalibrationInsertOutcome insert_calibration(Db& db, const NewCalibration& c, const std::string& now);
+
+std::optional<CalibrationRow> find_calibration(Db& db, std::int64_t id);
+
+struct CalibrationFilter {
+  std::optional<std::string> status;
+  std::optional<std::int64_t> experiment_id;
+  std::optional<std::int64_t> before_id;  // cursor: only ids below this
+  int limit = 50;
+};
+// Newest first; request is not selected.
+std::vector<CalibrationRow> list_calibrations(Db& db, const CalibrationFilter& filter);
+
+struct ClaimedCalibration {
+  std::int64_t id = 0;
+  std::string request;
+};
+// Marks the oldest queued calibration running (attempts + 1, progress reset) and returns it.
+std::optional<ClaimedCalibration> claim_next_calibration(Db& db, const std::string& now);
+
+void update_calibration_progress(Db& db, std::int64_t id, const CalibrationProgress& p, const std::string& now);
+
+// Links a job to a calibration (idempotent).
+void link_calibration_job(Db& db, std::int64_t calibration_id, std::int64_t job_id);
+
+// The ids of the jobs linked to a calibration, ascending.
+std::vector<std::int64_t> calibration_job_ids(Db& db, std::int64_t calibration_id);
+
+// True when a cancel of the calibration was requested.
+bool calibration_cancel_requested(Db& db, std::int64_t id);
+
+struct CalibrationOutcome {
+  std::string status;  // succeeded, failed, cancelled, or queued (shutdown: run again later)
+  std::optional<std::string> error;
+  std::optional<std::string> verdict, report, report_markdown, report_files;  // JSON / Markdown texts
+};
+// Final transition of a running calibration; one whose cancel was requested ends cancelled.
+void complete_calibration(Db& db, std::int64_t id, const CalibrationOutcome& outcome, const std::string& now);
+
+struct CalibrationReportTexts {
+  std::string status;
+  std::optional<std::string> report, report_markdown, report_files;
+};
+std::optional<CalibrationReportTexts> find_calibration_report(Db& db, std::int64_t id);
+
+// A queued calibration is cancelled at once; a running one gets cancel_requested (its runner
+// stops). Also returns the ids of its jobs still queued or running that no other unfinished
+// calibration waits for: the caller cancels them.
+enum class CalibrationCancelOutcome { not_found, cancelled, cancel_requested, already_final };
+struct CalibrationCancelResult {
+  CalibrationCancelOutcome outcome = CalibrationCancelOutcome::not_found;
+  std::string status;  // before the call
+  std::vector<std::int64_t> jobs_to_cancel;
+};
+CalibrationCancelResult request_calibration_cancel(Db& db, std::int64_t id, const std::string& now);
+
+// Crash recovery at start: running calibrations go back to the queue (cancelled if a cancel was
+// pending); their jobs are re-queued by requeue_running and reused through the cache.
+int requeue_running_calibrations(Db& db, const std::string& now);
+
+}  // namespace scree::server
