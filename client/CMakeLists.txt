@@ -29,6 +29,8 @@ add_executable(scree
   commands/plot.cpp
   commands/experiments.cpp
   commands/validate.cpp
+  commands/interrupt.cpp
+  commands/calibrations.cpp
 )
 target_include_directories(scree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(scree PRIVATE scree_spec scree_report scree_client_raster Boost::system Threads::Threads nlohmann_json::nlohmann_json)

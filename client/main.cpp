@@ -21,7 +21,7 @@ constexpr const char* kGlobalHelp =
     "  -h, --help     help; `scree CMD --help` for one command\n"
     "environment: SCREE_SERVER, SCREE_API_KEY (sent as Authorization: Bearer)\n"
     "exit codes: 0 success, 1 other error, 2 usage or invalid input, 3 server unreachable,\n"
-    "            4 job failed or cancelled, 130 interrupted while waiting\n";
+    "            4 job or calibration failed or cancelled, 130 interrupted while waiting\n";
 
 void print_overview(std::ostream& out) {
   out << "scree: submit, follow and analyse Scree debris-flow simulations on a scree-server\n\n"
@@ -104,8 +104,14 @@ int run(int argc, char** argv) {
       std::cout << "usage: scree experiment add|list|show ...\n";
       return 0;
     }
-    throw scree::client::UsageError("no command '" + words[0] + (words[0] == "experiment" ? " ...'; use add, list or show" : "'") +
-                                    "; see scree --help");
+    if (words[0] == "calibration" && p.help) {
+      std::cout << "usage: scree calibration status|list|cancel|wait|report ...\n";
+      return 0;
+    }
+    const std::string hint = words[0] == "experiment"    ? " ...'; use add, list or show"
+                             : words[0] == "calibration" ? " ...'; use status, list, cancel, wait or report"
+                                                         : "'";
+    throw scree::client::UsageError("no command '" + words[0] + hint + "; see scree --help");
   }
   if (p.help) return std::cout << command->usage << "\n" << kGlobalHelp, 0;
   words.erase(words.begin(), words.begin() + static_cast<std::ptrdiff_t>(used));

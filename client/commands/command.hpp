@@ -46,6 +46,12 @@ int cmd_experiment_list(const Context& ctx, const std::vector<std::string>& word
 int cmd_experiment_show(const Context& ctx, const std::vector<std::string>& words);
 int cmd_compare(const Context& ctx, const std::vector<std::string>& words);
 int cmd_validate(const Context& ctx, const std::vector<std::string>& words);  // commands/validate.cpp
+int cmd_calibrate(const Context& ctx, const std::vector<std::string>& words);  // commands/calibrations.cpp
+int cmd_calibration_status(const Context& ctx, const std::vector<std::string>& words);
+int cmd_calibration_list(const Context& ctx, const std::vector<std::string>& words);
+int cmd_calibration_cancel(const Context& ctx, const std::vector<std::string>& words);
+int cmd_calibration_wait(const Context& ctx, const std::vector<std::string>& words);
+int cmd_calibration_report(const Context& ctx, const std::vector<std::string>& words);
 
 // Shared helpers (commands/common.cpp).
 std::string read_text_file(const std::string& path);  // throws UsageError when unreadable

@@ -1,47 +1,18 @@
 #include "commands/job_wait.hpp"
 
-#include <signal.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <thread>
 
+#include "commands/interrupt.hpp"
 #include "errors.hpp"
 #include "output.hpp"
 
 namespace scree::client {
 
 namespace {
-
-// A signal handler can reach only static storage: this flag is the one piece of it, set by
-// SIGINT while a wait is in progress and read by the polling loop.
-std::atomic<bool>& interrupted() {
-  static std::atomic<bool> flag{false};
-  return flag;
-}
-
-extern "C" void on_sigint(int) { interrupted().store(true); }
-
-// Installs the SIGINT handler for its lifetime (RAII) and restores the previous one.
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    interrupted().store(false);
-    struct sigaction sa {};
-    sa.sa_handler = on_sigint;
-    sa.sa_flags = SA_RESETHAND;  // a second Ctrl-C ends the client at once
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &previous_);
-  }
-  ~InterruptGuard() { sigaction(SIGINT, &previous_, nullptr); }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  struct sigaction previous_ {};
-};
 
 bool is_final(const std::string& status) {
   return status == "succeeded" || status == "failed" || status == "cancelled";
@@ -149,7 +120,7 @@ int wait_and_report(const Context& ctx, const std::string& id, const WaitOptions
     }
     last_line = line;
     if (is_final(status)) break;
-    if (interrupted().load() && !cancel_sent) {
+    if (interrupted() && !cancel_sent) {
       if (terminal) ctx.err << "\n";
       if (!options.cancel_on_interrupt) {
         ctx.err << "interrupted; job " << id << " keeps running on the server (scree wait " << id

@@ -46,6 +46,33 @@ const std::vector<Command>& command_table() {
       {"compare", "gap between a job's deposit and a measured one",
        "usage: scree compare JOB_ID EXPERIMENT_ID\n\nRMSE (%) and L1 distance (m) per cumulative curve, and the runout error.\n",
        cmd_compare},
+      {"calibrate", "find the gap to an experiment, name the missing effect, calibrate it (on the server)",
+       "usage: scree calibrate EXPERIMENT --base JOB.json [--candidates a,b,...] [--seeds N] [--name N]\n"
+       "                       [--design-levels N] [--existing-levels N] [--probe-multiples m1,m2,...]\n"
+       "                       [--wait] [--cancel-on-interrupt] [--out REPORT.json] [--report-md REPORT.md]\n\n"
+       "Starts the discrepancy workflow (docs/calibration.md) on the server against EXPERIMENT (an\n"
+       "experiment id, or an experiment file, which is stored first) with JOB.json as the baseline,\n"
+       "and prints the calibration id. Its simulations are jobs of the server's workers, cached by\n"
+       "spec and seed. --wait follows it (progress on stderr) and prints the verdict; --out and\n"
+       "--report-md (which imply --wait) write the JSON report and the Markdown report with its\n"
+       "SVG figures. Exit 4 when it fails or is cancelled; Ctrl-C leaves it running unless\n"
+       "--cancel-on-interrupt.\n",
+       cmd_calibrate},
+      {"calibration status", "show one calibration (progress, verdict)",
+       "usage: scree calibration status ID\n\nExit 4 when it failed or was cancelled.\n", cmd_calibration_status},
+      {"calibration list", "list calibrations, newest first",
+       "usage: scree calibration list [--status S] [--experiment EID] [--limit K]\n", cmd_calibration_list},
+      {"calibration cancel", "cancel a calibration and its unfinished simulation jobs",
+       "usage: scree calibration cancel ID\n", cmd_calibration_cancel},
+      {"calibration wait", "wait for a calibration to end",
+       "usage: scree calibration wait ID [--cancel-on-interrupt] [--out REPORT.json] [--report-md REPORT.md]\n\n"
+       "Follows the calibration like calibrate --wait.\n",
+       cmd_calibration_wait},
+      {"calibration report", "fetch a calibration's report (JSON or Markdown)",
+       "usage: scree calibration report ID [--format json|md] [--out FILE]\n\n"
+       "The JSON report (schemas/calibration.schema.json) or the Markdown report; with --format md\n"
+       "and --out the SVG figures are written next to FILE.\n",
+       cmd_calibration_report},
       {"validate", "check a job spec offline (the server's messages)",
        "usage: scree validate JOB.json\n\nExit 0 when valid; 2 with one 'pointer: message' line per problem otherwise.\n",
        cmd_validate},

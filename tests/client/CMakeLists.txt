@@ -19,3 +19,14 @@ target_compile_definitions(scree_client_tests PRIVATE
   SCREE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(scree_client_tests scree scree-server scree-sim)
 gtest_discover_tests(scree_client_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+
+# scree calibrate against a server that runs the reduced DEM flume (a handful of short runs).
+add_executable(scree_client_calibration_tests client_harness.cpp calibrations_test.cpp)
+target_link_libraries(scree_client_calibration_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(scree_client_calibration_tests PRIVATE
+  SCREE_CLIENT_PATH="$<TARGET_FILE:scree>"
+  SCREE_SERVER_PATH="$<TARGET_FILE:scree-server>"
+  SCREE_SIM_PATH="$<TARGET_FILE:scree-sim>"
+  SCREE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_dependencies(scree_client_calibration_tests scree scree-server scree-sim)
+gtest_discover_tests(scree_client_calibration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS slow)
