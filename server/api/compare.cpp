@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "calibrate/gap_metrics.hpp"
+
 namespace scree::server {
 
 double interpolate_clamped(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
@@ -16,19 +18,13 @@ double interpolate_clamped(const std::vector<double>& xs, const std::vector<doub
 
 CurveGap curve_gap(const std::vector<double>& sim_x_m, const std::vector<double>& sim_percent,
                    const std::vector<double>& exp_x_m, const std::vector<double>& exp_percent) {
-  CurveGap g;
-  const std::size_t n = exp_x_m.size();
-  if (n == 0) return g;
-  std::vector<double> diff_percent(n);
-  double sq = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    diff_percent[i] = interpolate_clamped(sim_x_m, sim_percent, exp_x_m[i]) - exp_percent[i];
-    sq += diff_percent[i] * diff_percent[i];
-  }
-  g.rmse_percent = std::sqrt(sq / static_cast<double>(n));
-  for (std::size_t i = 1; i < n; ++i)
-    g.l1_m += 0.5 * (std::abs(diff_percent[i - 1]) + std::abs(diff_percent[i])) / 100.0 * (exp_x_m[i] - exp_x_m[i - 1]);
-  return g;
+  if (exp_x_m.empty()) return {};
+  // The calibration workflow's gap metrics (one simulated run: its mean is the value): the same
+  // clamped linear resampling, RMSE on the grid and trapezoidal W1.
+  const calibrate::DepositCurves measured{exp_x_m, {{"curve", exp_percent}}, std::nullopt};
+  const calibrate::DepositCurves simulated{sim_x_m, {{"curve", sim_percent}}, std::nullopt};
+  const calibrate::GapMetrics g = calibrate::gap_metrics(measured, {simulated});
+  return {g.rmse_percent.at("curve").mean, g.w1_m.at("curve").mean};
 }
 
 namespace {

@@ -8,6 +8,7 @@
 //         over the grid (trapezoid rule), with F as fractions; for one-dimensional distributions
 //         this is the Wasserstein-1 (earth mover's) distance [Vallender, Theory Probab. Appl. 18
 //         (1974) 784-786], in metres.
+// Both are computed by the calibration workflow's gap_metrics (engine/calibrate/gap_metrics.hpp).
 // Runout error: simulated front_x_m minus the measured runout_m (m).
 #include <vector>
 
