@@ -2,7 +2,8 @@
 // End-to-end test of the web front-end in headless Chromium (Debian's chromium, driven by
 // playwright-core) against a real scree-server on port 0 with a temporary database:
 // upload an experiment, submit a short quick job from the form (after seeing a validation error
-// for a bad field), watch it finish, check the plotted curves, overlay the experiment, visit every
+// for a bad field), watch it finish, check the plotted curves, overlay the experiment, start a
+// small calibration on a reduced flume from the Calibrations form and read its report, visit every
 // page and save a screenshot of each.
 //
 //   node tests/web/e2e.mjs --server PATH/scree-server --sim PATH/scree-sim [--out DIR] [--modules DIR]
@@ -95,6 +96,32 @@ function startServer() {
     server.stderr.on('data', (d) => { serverLog += d; });
     server.on('exit', (code) => { clearTimeout(timer); reject(new Error(`scree-server exited (${code}):\n${serverLog}`)); });
   });
+}
+
+// A reduced flume that runs in about a second (a few hundred grains) and a made-up deposit for it.
+function reducedFlume() {
+  return {
+    name: 'reduced-flume',
+    flume: {
+      width_m: 0.1, side_wall_height_m: 0.12,
+      segments: [{ length_m: 0.3, angle_deg: 32 }, { length_m: 1.0, angle_deg: 0 }],
+      tank: { length_m: 0.1, wall_height_m: 0.2 }, base: { kind: 'flat' },
+    },
+    material: { youngs_modulus_pa: 5e6, poisson_ratio: 0.25 },
+    species: [{ name: 'grains', mass_kg: 0.5, diameter_min_m: 0.012, diameter_max_m: 0.016 }],
+    contact: { rolling_model: 'none', flow_base: { friction: 0.45 } },
+    run: { end_time_s: 1.2, output_interval_s: 0.25, settle_max_time_s: 0.25, at_rest: { max_speed_m_s: 0.03, hold_s: 0.1, min_time_s: 0.3 } },
+    observables: { deposit_bin_width_m: 0.025 },
+  };
+}
+
+function reducedExperiment(spec) {
+  const curve = [0, 10, 35, 60, 80, 92, 100, 100];
+  return {
+    name: 'reduced flume, made-up deposit', lab: 'e2e lab', date: '2024-05-01', flume: spec.flume, species: spec.species,
+    deposit: { x_m: [-0.1, 0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6], cumulative_percent: { all: curve, grains: curve } },
+    runout_m: 0.5,
+  };
 }
 
 function experimentDoc() {
@@ -278,6 +305,28 @@ async function main() {
   await page.goto(`${base}/#/calibrations`);
   await page.waitForSelector('#calibrations-unavailable, #calibrations-table');
   await shot(page, 'calibrations');
+
+  begin('calibrations: start a small one on a reduced flume from the form, follow it, read the report');
+  const reduced = reducedFlume();
+  const stored = await fetch(`${base}/v1/experiments`, {
+    method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(reducedExperiment(reduced)),
+  });
+  if (stored.status !== 201) throw new Error(`reduced-flume experiment not stored: ${stored.status} ${await stored.text()}`);
+  const experimentId = (await stored.json()).id;
+  await page.fill('form[aria-label="Start a calibration"] textarea', JSON.stringify({
+    experiment_id: experimentId, base: reduced, candidates: ['rolling_resistance'], seeds: 2,
+    probe_multiples: [3], design_levels: 2, existing_levels: 1,
+  }));
+  await page.click('form[aria-label="Start a calibration"] button[type="submit"]');
+  await page.waitForFunction(() => /^#\/calibrations\/\d+$/.test(location.hash));
+  await page.waitForSelector('img[src$="/report-curves.svg"]', { timeout: JOB_TIMEOUT_MS });
+  await page.waitForSelector('a[href$="/report.md"]');
+  const verdict = await page.$eval('.report dl.kv dd', (el) => el.textContent.trim());
+  if (!['named', 'ambiguous', 'unexplained', 'no_discrepancy', 'calibration_drift'].includes(verdict)) {
+    throw new Error(`the report shows no verdict kind ("${verdict}")`);
+  }
+  log(`  verdict ${verdict}`);
+  await shot(page, 'calibration');
 
   if (external.length) throw new Error(`requests outside the server: ${external.join(', ')}`);
   if (pageErrors.length) throw new Error(`errors in the page:\n  ${pageErrors.join('\n  ')}`);

@@ -1,7 +1,8 @@
-// Calibrations: start one, follow its progress, read its report, over /v1/calibrations. Servers
-// without that endpoint (it answers 404) get an honest note instead of the page. The report is
-// shown by its documented keys (verdict, gap_before, gap_after; schemas/calibration.schema.json)
-// and in full as JSON.
+// Calibrations: start one, follow its progress (stage, simulations done / requested so far, new
+// jobs and cache hits), read its report, over /v1/calibrations. Servers without that endpoint (it
+// answers 404) get an honest note instead of the page. The report is shown by its documented keys
+// (verdict, gap_before, gap_after; schemas/calibration.schema.json), with the Markdown report's
+// figures, links to the Markdown and to its simulation jobs, and in full as JSON.
 import { api, ApiError, describeError } from '../api.js';
 import { h, clear, field } from '../dom.js';
 import { num, dateTime, DASH } from '../format.js';
@@ -16,6 +17,22 @@ function unavailable(root) {
       ' It answers 404 to GET /v1/calibrations, so this version of scree-server has no calibration service.'),
     h('p', {}, 'The calibration workflow runs from the command line for now (scree-sim calibrate); compare a job with an experiment on the ',
       h('a', { href: '#/experiments' }, 'Experiments'), ' page meanwhile.')));
+}
+
+// "signatures · 4 / 12 simulations · 12 new jobs, 0 cached"
+function calibrationProgress(c) {
+  const p = c.progress || {};
+  const parts = [];
+  if (p.stage) parts.push(p.stage);
+  if (p.simulations_total !== undefined) parts.push(`${p.simulations_done ?? 0} / ${p.simulations_total} simulations`);
+  if (p.jobs_submitted !== undefined) parts.push(`${p.jobs_submitted} new jobs, ${p.cache_hits ?? 0} cached`);
+  return parts.join(' \u00b7 ') || DASH;
+}
+
+function verdictText(v) {
+  if (!v || typeof v !== 'object') return DASH;
+  const effects = Array.isArray(v.effects) && v.effects.length ? ` ${v.effects.join(', ')}` : '';
+  return `${v.kind ?? DASH}${effects}`;
 }
 
 function gapRows(report) {
@@ -91,13 +108,15 @@ async function renderList(root) {
   }
   const items = page.items || [];
   root.append(h('div', { class: 'table-wrap' }, h('table', { id: 'calibrations-table' },
-    h('thead', {}, h('tr', {}, ['Id', 'Name', 'Status', 'Progress', 'Created'].map((t) => h('th', { scope: 'col' }, t)))),
+    h('thead', {}, h('tr', {}, ['Id', 'Name', 'Experiment', 'Status', 'Progress', 'Verdict', 'Created'].map((t) => h('th', { scope: 'col' }, t)))),
     h('tbody', {}, items.length ? items.map((c) => h('tr', {},
       h('td', {}, h('a', { href: `#/calibrations/${c.id}` }, String(c.id))),
-      h('td', {}, c.name || (c.experiment_id ? `experiment ${c.experiment_id}` : DASH)),
+      h('td', {}, c.name || DASH),
+      h('td', {}, c.experiment_id ? h('a', { href: `#/experiments/${c.experiment_id}` }, String(c.experiment_id)) : DASH),
       h('td', {}, statusBadge(c.status || 'unknown')),
-      h('td', {}, c.progress ? progressCell(c) : DASH),
-      h('td', {}, dateTime(c.created_at)))) : h('tr', {}, h('td', { colspan: 5, class: 'muted' }, 'No calibrations yet.'))))),
+      h('td', {}, calibrationProgress(c)),
+      h('td', {}, verdictText(c.verdict)),
+      h('td', {}, dateTime(c.created_at)))) : h('tr', {}, h('td', { colspan: 7, class: 'muted' }, 'No calibrations yet.'))))),
   h('h2', {}, 'Start a calibration'), startForm((c) => { location.hash = `#/calibrations/${c.id}`; }));
   return null;
 }
@@ -120,6 +139,9 @@ async function renderOne(root, id) {
     if (reportShown) return undefined;
     clear(body).append(h('dl', { class: 'kv' },
       h('dt', {}, 'Status'), h('dd', {}, statusBadge(c.status || 'unknown')),
+      h('dt', {}, 'Progress'), h('dd', {}, calibrationProgress(c)),
+      h('dt', {}, 'Experiment'), h('dd', {}, c.experiment_id ? h('a', { href: `#/experiments/${c.experiment_id}` }, String(c.experiment_id)) : DASH),
+      h('dt', {}, 'Attempts'), h('dd', {}, String(c.attempts ?? DASH)),
       h('dt', {}, 'Created'), h('dd', {}, dateTime(c.created_at)),
       h('dt', {}, 'Finished'), h('dd', {}, dateTime(c.finished_at))));
     if (c.progress) body.append(progressCell(c));
@@ -131,6 +153,14 @@ async function renderOne(root, id) {
         try { report = (await api.calibrationReport(link)).data; } catch (e) { body.append(errorNotice(e)); }
       }
       if (report) body.append(h('h2', {}, 'Report'), reportView(report));
+      if (report && c.links && c.links.report_markdown) {
+        const dir = c.links.self;
+        body.append(h('figure', {}, h('img', { src: `${dir}/report-curves.svg`, alt: 'Cumulative curves: measured, before and after, with seed bands' })),
+          h('figure', {}, h('img', { src: `${dir}/report-residual.svg`, alt: 'Whitened residual with the best candidates\' signatures' })),
+          h('p', {}, h('a', { href: c.links.report_markdown }, 'Markdown report'), ' \u00b7 ',
+            h('a', { href: c.links.report }, 'JSON report'), ' \u00b7 ',
+            h('a', { href: `#/jobs?tag=calibration-${c.id}` }, 'the jobs it queued')));
+      }
       reportShown = true;
       poller.stop();
       return undefined;
