@@ -37,8 +37,11 @@ TEST(CalibrationsApi, EndToEndThenAnIdenticalSecondCalibrationRunsNothingNew) {
   const long long experiment = measured_experiment(port);
   const long long jobs_before = job_count(port);  // the truth run
 
+  // A held-out mixture (here the same data again: the plumbing, not the statistics).
+  nlohmann::json request = small_request(experiment);
+  request["holdouts"] = {{{"experiment_id", experiment}, {"base", reduced_flume_spec()}}};
   const auto started = std::chrono::steady_clock::now();
-  const HttpReply submitted = post_json(port, "/v1/calibrations", small_request(experiment));
+  const HttpReply submitted = post_json(port, "/v1/calibrations", request);
   ASSERT_EQ(submitted.status, 202) << submitted.body;
   const long long id = submitted.json()["id"].get<long long>();
   EXPECT_EQ(submitted.header("location"), "/v1/calibrations/" + std::to_string(id));
@@ -63,6 +66,8 @@ TEST(CalibrationsApi, EndToEndThenAnIdenticalSecondCalibrationRunsNothingNew) {
   ASSERT_EQ(report.status, 200);
   const nlohmann::json r = report.json();
   EXPECT_EQ(r["verdict"]["kind"], done["verdict"]["kind"]);
+  ASSERT_EQ(r["holdouts"].size(), 1u);
+  EXPECT_TRUE(r["holdouts"][0]["gap_before"]["w1_m"].contains("all")) << r["holdouts"].dump();
   for (const char* gap : {"gap_before", "gap_after"}) {
     EXPECT_TRUE(r[gap]["w1_m"].contains("all")) << r[gap].dump();
     EXPECT_TRUE(r[gap]["rmse_percent"].contains("grains")) << r[gap].dump();
@@ -96,7 +101,7 @@ TEST(CalibrationsApi, EndToEndThenAnIdenticalSecondCalibrationRunsNothingNew) {
 
   // The same calibration again: every simulation comes from the cache, the verdict is the same.
   const long long jobs_after_first = job_count(port);
-  const long long second = post_json(port, "/v1/calibrations", small_request(experiment)).json()["id"].get<long long>();
+  const long long second = post_json(port, "/v1/calibrations", request).json()["id"].get<long long>();
   const nlohmann::json again = wait_for_calibration(port, second, kFinal);
   ASSERT_EQ(again["status"], "succeeded") << again.dump();
   EXPECT_EQ(again["progress"]["jobs_submitted"], 0);
