@@ -49,7 +49,11 @@ TEST(DemEndToEnd, HiddenRollingResistanceIsNamedAndTheW1GapHalves) {
   // Cohesion is left out: on a flat base a sticky contact stops rolling grains much as rolling
   // resistance does, and this reduced trial has too few observables to tell them apart.
   options.candidates = {"rolling_resistance", "released_mass", "base_friction"};
-  options.seeds = 3;
+  // 5 seeds: the critical values come from the calibrated null (noise_model.hpp), and with K
+  // seeds the estimated noise has K - 1 degrees of freedom; with 3 (the earlier version) a
+  // one-parameter statistic has the tail of F(1, 2) and the nested test's critical value was 31
+  // against a chi2 drop of 27 for rolling resistance: called drift.
+  options.seeds = 5;
   options.probe_multiples = {1.0, 3.0};
   options.design_levels = 4;
   options.existing_levels = 1;
@@ -60,7 +64,8 @@ TEST(DemEndToEnd, HiddenRollingResistanceIsNamedAndTheW1GapHalves) {
   const nlohmann::json j = to_json(r);
   SCOPED_TRACE(j["verdict"].dump() + " gap " + j["gap_test"].dump() + " before " + j["gap_before"]["w1_m"].dump() +
                " after " + j["gap_after"]["w1_m"].dump());
-  std::cout << "simulations: " << r.simulations << "\n";
+  std::cout << "simulations: " << r.simulations << "\nverdict: " << j["verdict"].dump() << "\nW1 (all) before "
+            << j["gap_before"]["w1_m"]["all"].dump() << " after " << j["gap_after"]["w1_m"]["all"].dump() << "\n";
   ASSERT_EQ(to_string(r.kind), "named");
   ASSERT_EQ(r.effects, std::vector<std::string>{"rolling_resistance"});
   EXPECT_TRUE(r.gap_shrank);

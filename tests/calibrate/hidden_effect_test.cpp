@@ -66,10 +66,9 @@ struct Cell {
 
 class HiddenEffect : public ::testing::TestWithParam<Cell> {};
 
-// The floors are what the workflow reaches (docs/calibration.md has the full matrix and says
-// where the targets are missed): rolling resistance at 2x is named in about 70 % of
-// trials (target 85 %), the rest is called calibration drift (its signature is close to the base
-// friction's) — never a wrong effect.
+// The floors are what the workflow reaches, with some slack (docs/calibration.md has the full
+// matrix with its intervals and says where the targets are missed): rolling resistance
+// at 2x is named in about 90 % of the trials (28 / 30; here 6 / 8), never a wrong effect.
 TEST_P(HiddenEffect, NamedRecoveredAndGapShrinks) {
   const Cell cell = GetParam();
   const auto detectable = testing::detectable_change(cell.id);
@@ -88,13 +87,13 @@ TEST_P(HiddenEffect, NamedRecoveredAndGapShrinks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Standin, HiddenEffect,
-                         ::testing::Values(Cell{"rolling_resistance", 2.0, 5}, Cell{"rolling_resistance", 4.0, 7},
+                         ::testing::Values(Cell{"rolling_resistance", 2.0, 6}, Cell{"rolling_resistance", 4.0, 7},
                                            Cell{"cohesion", 1.0, 4}, Cell{"cohesion", 2.0, 7}));
 
 TEST(NegativeControl, BaselineOnlyDataGiveNoDiscrepancy) {
   const Tally t = run_cell(Trial{}, 20, 300);
   SCOPED_TRACE(describe(t));
-  EXPECT_GE(t.count("no_discrepancy"), 18);  // false alarms <= 5 % (binomial slack for 20)
+  EXPECT_GE(t.count("no_discrepancy"), 18);  // false alarms ~ 4 % (4 / 100 in the matrix); slack for 20
   EXPECT_EQ(t.wrong, t.count("named"));
 }
 
@@ -104,7 +103,8 @@ TEST(NegativeControl, ExistingParameterTwentyPercentOffIsCalibrationDrift) {
   proto.drift_factor = 1.2;
   const Tally t = run_cell(proto, kTrials, 400);
   SCOPED_TRACE(describe(t));
-  // A 20 % change of mu_b is near the noise here: about 60 % drift, the rest no discrepancy.
+  // A 20 % change of mu_b is near the (calibrated) noise here: about half drift, half no
+  // discrepancy (14 and 13 of 30 in the matrix).
   EXPECT_GE(t.count("calibration_drift"), kTrials / 2 - 1);
   EXPECT_EQ(t.count("named") + t.count("ambiguous") + t.count("unexplained"), 0);
 }
