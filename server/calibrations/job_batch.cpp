@@ -48,6 +48,31 @@ void JobBatchSimulator::stage(const std::string& name) {
   store_progress();
 }
 
+std::int64_t JobBatchSimulator::queue_or_reuse(Db& db, const JobSpec& spec_in, bool& reused) {
+  const std::string hash = spec_hash(to_json(spec_in));
+  std::int64_t id = 0;
+  if (const auto cached = find_job_by_spec_hash(db, hash)) {
+    id = cached->id;
+    reused = true;
+  } else {
+    JobSpec spec = spec_in;
+    spec.name = options_.job_name;
+    if (std::find(spec.tags.begin(), spec.tags.end(), options_.job_tag) == spec.tags.end())
+      spec.tags.push_back(options_.job_tag);
+    NewJob job;
+    job.spec = to_json(spec).dump();
+    job.spec_sha256 = sha256_hex(job.spec);
+    job.spec_hash = hash;
+    job.name = spec.name;
+    job.tags = spec.tags;
+    for (const SpeciesSpec& s : spec.species) job.species.push_back({s.name, s.mass_kg});
+    id = insert_job(db, job, now_rfc3339()).id;
+    reused = false;
+  }
+  link_calibration_job(db, options_.calibration_id, id);
+  return id;
+}
+
 std::vector<calibrate::DepositCurves> JobBatchSimulator::run(const std::vector<JobSpec>& specs) {
   check_cancel();
   std::vector<std::int64_t> ids(specs.size(), 0);
@@ -57,32 +82,15 @@ std::vector<calibrate::DepositCurves> JobBatchSimulator::run(const std::vector<J
     // finds these jobs linked and cancels them.
     if (calibration_cancel_requested(db, options_.calibration_id))
       throw CalibrationStopped(CalibrationStopped::Reason::cancelled);
-    const std::string now = now_rfc3339();
     for (std::size_t k = 0; k < specs.size(); ++k) {
-      const std::string hash = spec_hash(to_json(specs[k]));
-      if (const auto cached = find_job_by_spec_hash(db, hash)) {
-        ids[k] = cached->id;
-        ++hits;
-      } else {
-        JobSpec spec = specs[k];
-        spec.name = options_.job_name;
-        if (std::find(spec.tags.begin(), spec.tags.end(), options_.job_tag) == spec.tags.end())
-          spec.tags.push_back(options_.job_tag);
-        NewJob job;
-        job.spec = to_json(spec).dump();
-        job.spec_sha256 = sha256_hex(job.spec);
-        job.spec_hash = hash;
-        job.name = spec.name;
-        job.tags = spec.tags;
-        for (const SpeciesSpec& s : spec.species) job.species.push_back({s.name, s.mass_kg});
-        ids[k] = insert_job(db, job, now).id;
-        ++submitted;
-      }
-      link_calibration_job(db, options_.calibration_id, ids[k]);
+      bool reused = false;
+      ids[k] = queue_or_reuse(db, specs[k], reused);
+      ++(reused ? hits : submitted);
     }
   });
   for (std::int64_t i = 0; i < std::min<std::int64_t>(submitted, pool_.workers()); ++i) pool_.notify();
   const std::int64_t done_before = progress_.simulations_done;
+  std::vector<bool> requeued(specs.size(), false);
   progress_.simulations_total += static_cast<std::int64_t>(specs.size());
   progress_.jobs_submitted += submitted;
   progress_.cache_hits += hits;
@@ -92,7 +100,8 @@ std::vector<calibrate::DepositCurves> JobBatchSimulator::run(const std::vector<J
     check_cancel();
     const auto states = store_.read([&](Db& db) { return job_states(db, ids); });
     std::int64_t done = 0;
-    for (std::int64_t id : ids) {
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const std::int64_t id = ids[k];
       const auto it = states.find(id);
       if (it == states.end()) throw std::runtime_error("simulation job " + std::to_string(id) + " is gone");
       const JobState& s = it->second;
@@ -102,7 +111,19 @@ std::vector<calibrate::DepositCurves> JobBatchSimulator::run(const std::vector<J
         throw std::runtime_error("simulation job " + std::to_string(id) + " failed" + (s.error ? ": " + *s.error : ""));
       } else if (s.status == "cancelled") {
         check_cancel();  // cancelled with this calibration: a cancel, not a failure
-        throw std::runtime_error("simulation job " + std::to_string(id) + " was cancelled");
+        // Cancelled by itself (DELETE /v1/jobs/{id}): the simulation is queued again, once.
+        if (requeued[k]) throw std::runtime_error("simulation job " + std::to_string(id) + " was cancelled twice");
+        requeued[k] = true;
+        bool reused = false;
+        ids[k] = store_.write([&](Db& db) {
+          if (calibration_cancel_requested(db, options_.calibration_id))
+            throw CalibrationStopped(CalibrationStopped::Reason::cancelled);
+          return queue_or_reuse(db, specs[k], reused);
+        });
+        if (!reused) {
+          ++progress_.jobs_submitted;
+          pool_.notify();
+        }
       }
     }
     if (done_before + done != progress_.simulations_done) {

@@ -5,7 +5,8 @@
 // queued or running: then that job is reused (the cache). Every job is linked to the calibration
 // (calibration_jobs). The batch waits for its jobs, polling the store, and reads their deposit
 // curves from the result store. It throws CalibrationStopped on cancel or shutdown, and
-// std::runtime_error when one of its jobs failed or was cancelled by someone else.
+// std::runtime_error when one of its jobs failed; a job cancelled on its own (not with the
+// calibration) is queued again, once.
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -51,6 +52,9 @@ class JobBatchSimulator {
  private:
   void store_progress();
   void check_cancel();
+  // The job of this simulation: an existing one with its spec_hash, else a new queued one; linked
+  // to the calibration.
+  std::int64_t queue_or_reuse(Db& db, const JobSpec& spec, bool& reused);
 
   Store& store_;
   WorkerPool& pool_;

@@ -91,6 +91,7 @@ std::optional<JobRow> find_job(Db& db, std::int64_t id) {
 std::optional<CachedJob> find_job_by_spec_hash(Db& db, const std::string& spec_hash) {
   Statement s = db.prepare(
       "SELECT id, status FROM jobs WHERE spec_hash = ?1 AND status IN ('succeeded', 'queued', 'running') "
+      "AND cancel_requested = 0 "
       "ORDER BY status = 'succeeded' DESC, CASE WHEN status = 'succeeded' THEN -id ELSE id END LIMIT 1");
   s.bind(1, spec_hash);
   if (!s.step()) return std::nullopt;

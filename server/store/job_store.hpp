@@ -66,7 +66,8 @@ InsertOutcome insert_job(Db& db, const NewJob& job, const std::string& now);
 std::optional<JobRow> find_job(Db& db, std::int64_t id);
 
 // The calibration cache: the job that computes this simulation (same spec_hash), preferring a
-// succeeded one (the newest), else one still queued or running (the oldest); nullopt when none.
+// succeeded one (the newest), else one still queued or running (the oldest) whose cancel was not
+// requested; nullopt when none.
 struct CachedJob {
   std::int64_t id = 0;
   std::string status;

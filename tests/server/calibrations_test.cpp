@@ -147,6 +147,30 @@ TEST(CalibrationsApi, CancelStopsTheCalibrationAndItsJobs) {
   EXPECT_EQ(http(port, "DELETE", "/v1/calibrations/" + std::to_string(id)).status, 409);
 }
 
+TEST(CalibrationsApi, AJobCancelledOnItsOwnIsQueuedAgainAndTheCalibrationFinishes) {
+  TempDir dir;
+  ServerProcess server{{dir.path() / "job-cancel.db", 1}};
+  const int port = server.port();
+  const long long experiment = measured_experiment(port);
+  const long long id = post_json(port, "/v1/calibrations", small_request(experiment)).json()["id"].get<long long>();
+  // With one worker the baseline's second job waits in the queue: cancel it through the jobs API.
+  long long victim = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (victim == 0 && std::chrono::steady_clock::now() < deadline) {
+    for (const auto& j : jobs_of(port, id))
+      if (j["status"] == "queued") victim = j["id"].get<long long>();
+    if (victim == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_GT(victim, 0);
+  const HttpReply cancel = http(port, "DELETE", "/v1/jobs/" + std::to_string(victim));
+  ASSERT_TRUE(cancel.status == 200 || cancel.status == 202) << cancel.body;
+  const nlohmann::json c = wait_for_calibration(port, id, kFinal);
+  ASSERT_EQ(c["status"], "succeeded") << c.dump();
+  // The cancelled simulation ran again as a new job: one job more than simulations.
+  EXPECT_EQ(c["progress"]["jobs_submitted"].get<long long>(), c["progress"]["simulations_total"].get<long long>() + 1);
+  EXPECT_EQ(wait_for_status(port, victim, kFinal)["status"], "cancelled");
+}
+
 TEST(CalibrationsApi, KilledServerRequeuesTheCalibrationAndReusesFinishedSimulations) {
   TempDir dir;
   const auto db = dir.path() / "restart.db";
