@@ -17,7 +17,7 @@
 // candidate" with the candidate's change 0, so it is decided by the likelihood-ratio statistic
 // D_c = chi2(existing) - chi2(existing + c) (Wilks 1938, Ann. Math. Stat. 9:60; with the change
 // bounded at 0 the null distribution is the chi-bar-square mixture 0.5 chi2_0 + 0.5 chi2_1, Self &
-// Liang 1987, JASA 87:605), maximised over the library and compared with its family-wise level
+// Liang 1987, JASA 82:605), maximised over the library and compared with its family-wise level
 // quantile. That quantile, and every "fits within the noise" threshold, come from the calibrated
 // null of noise_model.hpp (calibrate_null) when it is given; without it, chi2 quantiles with
 // n - k degrees of freedom and, for max_c D_c, the Bonferroni bound on the chi-bar-square
