@@ -74,6 +74,7 @@ add_library(scree_server_lib STATIC
   store/backup.cpp
   jobs/local_process_executor.cpp
   jobs/process_runner.cpp
+  jobs/spawn_child.cpp
   jobs/slurm_cli.cpp
   jobs/slurm_outcome.cpp
   jobs/slurm_batch_script.cpp

@@ -2,9 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <pthread.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +12,8 @@
 #include <fstream>
 #include <sstream>
 #include <vector>
+
+#include "jobs/spawn_child.hpp"
 
 namespace scree::server {
 
@@ -123,31 +123,14 @@ ExecutionOutcome LocalProcessExecutor::run(const ExecutionRequest& request, cons
 
   Pipe out, err;
   if (!make_pipe(out) || !make_pipe(err)) return failure(std::string("pipe: ") + std::strerror(errno));
-  const pid_t parent = ::getpid();
-  // Signals are blocked across fork: the child inherits the server's SIGINT/SIGTERM handlers
-  // (Asio's signal_set), and a SIGTERM sent to cancel the run before execve would run them in
-  // the child, which writes to Asio's inherited self-pipe and stops the server. The child puts
-  // the default dispositions back before unblocking, so such a SIGTERM simply ends it.
-  sigset_t all_signals, previous_mask;
-  ::sigfillset(&all_signals);
-  ::pthread_sigmask(SIG_SETMASK, &all_signals, &previous_mask);
-  const pid_t pid = ::fork();
-  if (pid != 0) ::pthread_sigmask(SIG_SETMASK, &previous_mask, nullptr);
+  SpawnRequest spawn;
+  spawn.path = argv[0];
+  spawn.argv = argv.data();
+  spawn.envp = envp.data();
+  spawn.stdout_fd = out.write.get();
+  spawn.stderr_fd = err.write.get();
+  const pid_t pid = spawn_child(spawn);
   if (pid < 0) return failure(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGCHLD}) ::signal(sig, SIG_DFL);
-    ::pthread_sigmask(SIG_SETMASK, &previous_mask, nullptr);
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(127);
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
-    ::dup2(out.write.get(), STDOUT_FILENO);
-    ::dup2(err.write.get(), STDERR_FILENO);
-    ::close_range(3, ~0U, 0);
-    ::signal(SIGPIPE, SIG_DFL);
-    ::execve(argv[0], argv.data(), envp.data());
-    ::_exit(127);
-  }
   out.write.reset();
   err.write.reset();
 

@@ -2,9 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <pthread.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +13,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "jobs/spawn_child.hpp"
 #include "jobs/unique_fd.hpp"
 
 namespace scree::server {
@@ -79,34 +78,16 @@ CommandResult run_command(const std::vector<std::string>& argv, double timeout_s
     r.error = std::string("pipe: ") + std::strerror(errno);
     return r;
   }
-  const pid_t parent = ::getpid();
-  // Signals are blocked across fork: the child inherits the server's SIGINT/SIGTERM handlers
-  // (Asio's signal_set), and a SIGTERM sent to cancel the run before execve would run them in
-  // the child, which writes to Asio's inherited self-pipe and stops the server. The child puts
-  // the default dispositions back before unblocking, so such a SIGTERM simply ends it.
-  sigset_t all_signals, previous_mask;
-  ::sigfillset(&all_signals);
-  ::pthread_sigmask(SIG_SETMASK, &all_signals, &previous_mask);
-  const pid_t pid = ::fork();
-  if (pid != 0) ::pthread_sigmask(SIG_SETMASK, &previous_mask, nullptr);
+  SpawnRequest spawn;
+  spawn.path = exe.c_str();
+  spawn.argv = cargv.data();
+  spawn.stdout_fd = out_w.get();
+  spawn.stderr_fd = err_w.get();
+  spawn.new_process_group = true;
+  const pid_t pid = spawn_child(spawn);
   if (pid < 0) {
     r.error = std::string("fork: ") + std::strerror(errno);
     return r;
-  }
-  if (pid == 0) {
-    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGCHLD}) ::signal(sig, SIG_DFL);
-    ::pthread_sigmask(SIG_SETMASK, &previous_mask, nullptr);
-    ::setpgid(0, 0);
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(127);
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
-    ::dup2(out_w.get(), STDOUT_FILENO);
-    ::dup2(err_w.get(), STDERR_FILENO);
-    ::close_range(3, ~0U, 0);
-    ::signal(SIGPIPE, SIG_DFL);
-    ::execv(exe.c_str(), cargv.data());
-    ::_exit(127);
   }
   r.started = true;
   out_w.reset();
