@@ -60,13 +60,7 @@ Response get_one(const Request& req, ApiContext& ctx) {
   const auto row = id ? ctx.store.read([&](Db& db) { return find_calibration(db, *id); }) : std::nullopt;
   if (!row) return not_found(req.params.at("id"));
   const std::string etag = calibration_etag(*row);
-  if (etag_matches(req, etag)) {
-    Response r;
-    r.status = 304;
-    r.content_type.clear();
-    r.with_header("ETag", etag);
-    return r;
-  }
+  if (etag_matches(req, etag)) return not_modified(etag);
   Response r = json_response(200, calibration_json(*row, true));
   r.with_header("ETag", etag).with_header("Cache-Control", "no-cache");
   return r;

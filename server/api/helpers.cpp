@@ -85,4 +85,12 @@ bool etag_matches(const Request& request, const std::string& etag) {
   return false;
 }
 
+Response not_modified(const std::string& etag) {
+  Response r;
+  r.status = 304;
+  r.content_type.clear();
+  r.with_header("ETag", etag);
+  return r;
+}
+
 }  // namespace scree::server

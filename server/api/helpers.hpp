@@ -31,4 +31,7 @@ bool wants_csv(const Request& request);
 // Whether an If-None-Match header matches the ETag (a list or "*").
 bool etag_matches(const Request& request, const std::string& etag);
 
+// The empty 304 answer to a conditional GET whose If-None-Match matched `etag`.
+Response not_modified(const std::string& etag);
+
 }  // namespace scree::server

@@ -52,13 +52,7 @@ Response get_job(const Request& req, ApiContext& ctx) {
   const auto row = ctx.store.read([&](Db& db) { return find_job(db, *id); });
   if (!row) return problem(404, "Not Found", "no job " + std::to_string(*id));
   const std::string etag = job_etag(*row);
-  if (etag_matches(req, etag)) {
-    Response r;
-    r.status = 304;
-    r.content_type.clear();
-    r.with_header("ETag", etag);
-    return r;
-  }
+  if (etag_matches(req, etag)) return not_modified(etag);
   Response r = json_response(200, job_json(*row, true));
   r.with_header("ETag", etag).with_header("Cache-Control", "no-cache");
   return r;

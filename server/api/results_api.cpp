@@ -40,14 +40,10 @@ Response full(const Request& req, ApiContext& ctx) {
   if (wants_csv(req) && req.header("accept").value_or("").find("json") == std::string::npos)
     return problem(406, "Not Acceptable",
                    "the full result is JSON only; /deposit, /series and /stations are also CSV");
+  const std::string etag = "\"result-" + req.params.at("id") + "\"";
+  if (etag_matches(req, etag)) return not_modified(etag);
   Response r;
   r.body = std::move(std::get<std::string>(loaded));
-  const std::string etag = "\"result-" + req.params.at("id") + "\"";
-  if (etag_matches(req, etag)) {
-    r.status = 304;
-    r.body.clear();
-    r.content_type.clear();
-  }
   r.with_header("ETag", etag);
   return r;
 }
