@@ -3,13 +3,12 @@
 // of threads. Sub-models run in a fixed order: geometry -> normal -> tangential -> rolling.
 #include <cmath>
 
-#include <omp.h>
-
 #include "contact/cohesion_sjkr.hpp"
 #include "contact/normal_hertz.hpp"
 #include "contact/pair_block_kernel.hpp"
 #include "contact/rolling_resistance.hpp"
 #include "contact/tangential_history.hpp"
+#include "core/parallel_for.hpp"
 #include "simulation.hpp"
 
 namespace scree {
@@ -52,10 +51,7 @@ void Simulation::pair_forces(double history_dt) {
   // Each thread takes the pairs of one contiguous range of owners: every pair's result depends
   // only on its own inputs, and each owner's sum is taken by one thread in pair order, starting
   // from gravity (and drag) as the gather did before, so no result depends on the split.
-#pragma omp parallel if(np >= settings_.parallel_min_items)
-  {
-    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num());
+  parallel_region(use_team(np, settings_.parallel_min_items), [&](std::size_t thread, std::size_t threads) {
     const std::size_t first_owner = nm * thread / threads, end_owner = nm * (thread + 1) / threads;
     for (std::size_t i = first_owner; i < end_owner; ++i) {
       Vec3 force = m[i] * g;
@@ -146,7 +142,7 @@ void Simulation::pair_forces(double history_dt) {
         h.rolling_torque_n_m = Vec3(block.mx[s], block.my[s], block.mz[s]);
       }
     }
-  }
+  });
 }
 
 template <class Rolling>
@@ -160,13 +156,12 @@ void Simulation::wall_forces(double history_dt) {
   const Vec3* ve = eval_velocity_m_s_.data();
   const Vec3* we = eval_angular_velocity_rad_s_.data();
 
-#pragma omp parallel for schedule(static) if(nw >= settings_.parallel_min_items)
-  for (std::size_t k = 0; k < nw; ++k) {
+  parallel_for_static(nw, use_team(nw, settings_.parallel_min_items), [&](std::size_t k) {
     const std::uint32_t i = wall_contact_particle_[k];
     const std::uint32_t w = wall_contact_wall_[k];
     wall_force_n_[k].setZero();
     wall_torque_n_m_[k].setZero();
-    if (!wall_active_[w]) continue;
+    if (!wall_active_[w]) return;
     const Wall& wall = walls_[w];
     const Vec3 d = x[i] - wall.closest_point(x[i]);
     const double dist2 = d.squaredNorm();
@@ -175,7 +170,7 @@ void Simulation::wall_forces(double history_dt) {
         wall_touching_[k] = 0;
         wall_history_[k] = ContactHistory{};
       }
-      continue;
+      return;
     }
     wall_touching_[k] = 1;
     const double dist = std::sqrt(dist2);
@@ -199,7 +194,7 @@ void Simulation::wall_forces(double history_dt) {
       force_normal_n -= sjkr_cohesion_force_n(c.cohesion_energy_density_j_m3, plane_intersection_area_m2(dist, r[i]));
     wall_force_n_[k] = force_normal_n * n + ft;
     wall_torque_n_m_[k] = -arm * n.cross(ft) + roll;
-  }
+  });
 }
 
 void Simulation::gather_forces(double half_kick_dt_s) {
@@ -219,8 +214,7 @@ void Simulation::gather_forces(double half_kick_dt_s) {
   const std::uint8_t* partner_touching = partner_touching_.data();
   const Vec3* partner_force = partner_force_n_.data();
   const Vec3* partner_torque = partner_torque_n_m_.data();
-#pragma omp parallel for schedule(static) if(nm >= settings_.parallel_min_items)
-  for (std::size_t i = 0; i < nm; ++i) {
+  parallel_for_static(nm, use_team(nm, settings_.parallel_min_items), [&](std::size_t i) {
     // Gravity, drag and the owner's shares, summed by pair_forces.
     Vec3 force = owner_force[i];
     Vec3 torque = owner_torque[i];
@@ -244,7 +238,7 @@ void Simulation::gather_forces(double half_kick_dt_s) {
       v[i] += (half_kick_dt_s * inv_m[i]) * force;
       w[i] += (half_kick_dt_s * inv_i[i]) * torque;
     }
-  }
+  });
 }
 
 void Simulation::compute_forces(double history_dt, double half_kick_dt_s) {

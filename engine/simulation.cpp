@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "core/deterministic_sum.hpp"
+#include "core/parallel_for.hpp"
 #include "integrate/stable_timestep.hpp"
 
 namespace scree {
@@ -118,10 +119,7 @@ void Simulation::step() {
   // The drift also checks the Verlet-list displacement (one parallel loop, one barrier, instead
   // of a second pass over the positions).
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-  bool rebuild = false;
-
-#pragma omp parallel for schedule(static) reduction(|| : rebuild) if(nm >= settings_.parallel_min_items)
-  for (std::size_t i = 0; i < nm; ++i) {
+  const bool rebuild = parallel_any_static(nm, use_team(nm, settings_.parallel_min_items), [&](std::size_t i) {
     const Vec3 dv = (half * inv_m[i]) * f[i];
     const Vec3 dw = (half * inv_i[i]) * t[i];
     v[i] += dv;
@@ -129,8 +127,8 @@ void Simulation::step() {
     x[i] += dt * v[i];
     eval_velocity_m_s_[i] = synchronized ? Vec3(v[i] + dv) : v[i];
     eval_angular_velocity_rad_s_[i] = synchronized ? Vec3(w[i] + dw) : w[i];
-    if ((x[i] - position_at_build_m_[i]).squaredNorm() > limit2) rebuild = true;
-  }
+    return (x[i] - position_at_build_m_[i]).squaredNorm() > limit2;
+  });
   time_s_ += dt;
   ++steps_;
   for (std::size_t k = 0; k < walls_.size(); ++k)
@@ -204,9 +202,9 @@ void Simulation::rebuild_neighbors() {
   partner_force_n_.assign(n_partner_slots, Vec3::Zero());
   partner_torque_n_m_.assign(n_partner_slots, Vec3::Zero());
   const auto id = particles_.id();
-#pragma omp parallel for schedule(static) if(np >= settings_.parallel_min_items)
-  for (std::size_t k = 0; k < np; ++k)
+  parallel_for_static(np, use_team(np, settings_.parallel_min_items), [&](std::size_t k) {
     pair_history_[k] = pair_snapshot.find(particle_pair_key(id[pairs_.owner[k]], id[pairs_.partner[k]]));
+  });
 
   // 4. Wall candidates: walls within r + skin of each moving particle.
   const auto x = particles_.position_m();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel_for.hpp"
 
 namespace scree {
 
@@ -78,24 +79,23 @@ void build_pair_list(const PairSearchInput& in, const FixedParticleIndex& fixed,
   };
 
   out.owner_start.assign(nm + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256) if(nm >= in.parallel_min_items)
-  for (std::size_t i = 0; i < nm; ++i) {
+  const bool team = use_team(nm, in.parallel_min_items);
+  parallel_for_dynamic(nm, team, 256, [&](std::size_t i) {
     std::uint32_t count = 0;
     for_candidates(i, [&](std::uint32_t) { ++count; });
     out.owner_start[i + 1] = count;
-  }
+  });
   for (std::size_t i = 0; i < nm; ++i) out.owner_start[i + 1] += out.owner_start[i];
   out.owner.resize(out.owner_start[nm]);
   out.partner.resize(out.owner_start[nm]);
-#pragma omp parallel for schedule(dynamic, 256) if(nm >= in.parallel_min_items)
-  for (std::size_t i = 0; i < nm; ++i) {
+  parallel_for_dynamic(nm, team, 256, [&](std::size_t i) {
     std::uint32_t k = out.owner_start[i];
     for_candidates(i, [&](std::uint32_t j) {
       out.owner[k] = static_cast<std::uint32_t>(i);
       out.partner[k] = j;
       ++k;
     });
-  }
+  });
   build_partner_index(nm, out);
 }
 
