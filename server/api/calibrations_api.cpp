@@ -42,13 +42,18 @@ Response submit(const Request& req, ApiContext& ctx) {
   c.request = parsed.normalised->dump();
   c.request_sha256 = sha256_hex(c.request);
   c.idempotency_key = key;
-  const CalibrationInsertOutcome outcome = ctx.store.write([&](Db& db) { return insert_calibration(db, c, now_rfc3339()); });
+  // Read in the insert's transaction: the 202 shows the calibration as stored (queued).
+  std::optional<CalibrationRow> row;
+  const CalibrationInsertOutcome outcome = ctx.store.write([&](Db& db) {
+    const CalibrationInsertOutcome o = insert_calibration(db, c, now_rfc3339());
+    if (o.status != CalibrationInsertStatus::key_conflict) row = find_calibration(db, o.id);
+    return o;
+  });
   if (outcome.status == CalibrationInsertStatus::key_conflict)
     return validation_problem("this Idempotency-Key was used for another calibration request (calibration " +
                                   std::to_string(outcome.id) + ")",
                               {{"", "body differs from the first request with this Idempotency-Key"}});
   if (outcome.status == CalibrationInsertStatus::created && ctx.calibrations) ctx.calibrations->notify();
-  const auto row = ctx.store.read([&](Db& db) { return find_calibration(db, outcome.id); });
   Response r = json_response(202, calibration_json(*row, true));
   r.with_header("Location", "/v1/calibrations/" + std::to_string(outcome.id)).with_header("ETag", calibration_etag(*row));
   if (outcome.status == CalibrationInsertStatus::replayed) r.with_header("Idempotent-Replayed", "true");

@@ -33,13 +33,19 @@ Response submit(const Request& req, ApiContext& ctx) {
   job.tags = parsed.spec->tags;
   for (const SpeciesSpec& s : parsed.spec->species) job.species.push_back({s.name, s.mass_kg});
   job.idempotency_key = key;
-  const InsertOutcome outcome = ctx.store.write([&](Db& db) { return insert_job(db, job, now_rfc3339()); });
+  // The row is read in the insert's transaction: the 202 shows the job as stored (queued), not
+  // as a worker that claimed it a moment later left it.
+  std::optional<JobRow> row;
+  const InsertOutcome outcome = ctx.store.write([&](Db& db) {
+    const InsertOutcome o = insert_job(db, job, now_rfc3339());
+    if (o.status != InsertStatus::key_conflict) row = find_job(db, o.id);
+    return o;
+  });
   if (outcome.status == InsertStatus::key_conflict)
     return validation_problem("this Idempotency-Key was used for another job spec (job " +
                                   std::to_string(outcome.id) + ")",
                               {{"", "body differs from the first request with this Idempotency-Key"}});
   if (outcome.status == InsertStatus::created) ctx.pool.notify();
-  const auto row = ctx.store.read([&](Db& db) { return find_job(db, outcome.id); });
   Response r = json_response(202, job_json(*row, true));
   r.with_header("Location", "/v1/jobs/" + std::to_string(outcome.id)).with_header("ETag", job_etag(*row));
   if (outcome.status == InsertStatus::replayed) r.with_header("Idempotent-Replayed", "true");
