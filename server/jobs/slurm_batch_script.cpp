@@ -6,7 +6,11 @@ namespace {
 
 // The part every script shares, once `dir` is set.
 std::string run_part(const std::string& sim_path, int threads) {
-  return "cd \"$dir\" || exit 1\n"
+  // Idle OpenMP threads sleep instead of spinning unless the site set a policy: cluster nodes
+  // are often shared, and spinning waits slowed shared 2-thread runs about tenfold here
+  // (docs/performance.md; the local executor does the same).
+  return "export OMP_WAIT_POLICY=\"${OMP_WAIT_POLICY:-passive}\"\n"
+         "cd \"$dir\" || exit 1\n"
          "rm -f \"$dir/exit_code\" \"$dir/exit_code.tmp\"\n" +
          shell_quote(sim_path) + " run \"$dir/spec.json\" --out \"$dir/result.json\" --threads " +
          std::to_string(threads) +

@@ -1,6 +1,13 @@
 // The Slurm executor's pure parts, without a cluster: parsing sbatch/scontrol/sacct output, the
 // Slurm state → Scree outcome table, the batch scripts, and the argv process runner.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "jobs/process_runner.hpp"
 #include "jobs/slurm_batch_script.hpp"
@@ -119,6 +126,32 @@ TEST(SlurmScript, QuotesPathsAndRecordsTheExitCode) {
   EXPECT_NE(a.find("job_ids=(7 9 12)"), std::string::npos);
   EXPECT_NE(a.find("dir='/w'/job-\"$id\""), std::string::npos);
   EXPECT_EQ(slurm_job_dir("/w", 12), std::filesystem::path("/w/job-12"));
+}
+
+// The batch script runs scree-sim with OMP_WAIT_POLICY=passive unless the environment set one.
+TEST(SlurmScript, OpenMpThreadsWaitPassivelyUnlessTheSiteChose) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("scree-slurm-omp-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path fake_sim = dir / "fake-sim";
+  {
+    std::ofstream f(fake_sim);
+    f << "#!/bin/sh\nprintf '%s' \"$OMP_WAIT_POLICY\" > \"$4\"\n";  // $4 = the --out path
+  }
+  std::filesystem::permissions(fake_sim, std::filesystem::perms::owner_all);
+  {
+    std::ofstream f(dir / "job.sh");
+    f << single_job_script(fake_sim.string(), dir, 1);
+  }
+  auto policy_seen = [&](const std::string& env) {
+    std::filesystem::remove(dir / "result.json");
+    const std::string cmd = "env -u OMP_WAIT_POLICY " + env + " bash " + shell_quote((dir / "job.sh").string());
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::ifstream in(dir / "result.json");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(policy_seen(""), "passive");
+  EXPECT_EQ(policy_seen("OMP_WAIT_POLICY=active"), "active");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ProcessRunner, ArgvIsNeverReparsed) {
