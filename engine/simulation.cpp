@@ -7,6 +7,7 @@
 
 #include "core/deterministic_sum.hpp"
 #include "core/parallel_for.hpp"
+#include "core/reserve_headroom.hpp"
 #include "integrate/stable_timestep.hpp"
 
 namespace scree {
@@ -141,42 +142,44 @@ void Simulation::step() {
 void Simulation::spatial_sort() {
   const std::size_t nm = particles_.moving_count();
   if (nm < 2) return;
-  CellGrid sort_grid;
   const auto x = particles_.position_m();
   const auto r = particles_.radius_m();
   const double r_min = *std::min_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(nm));
-  sort_grid.build(x.subspan(0, nm), 2.0 * r_min + skin_m_, 2 * nm + 64);
-  const auto cell = sort_grid.cell_index_of_point();
-  std::vector<std::uint32_t> order(nm);
-  std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return cell[a] < cell[b]; });
+  sort_grid_.build(x.subspan(0, nm), 2.0 * r_min + skin_m_, 2 * nm + 64);
+  // The grid's counting sort is stable: its cell order is the stable sort of the particles by cell.
+  const std::span<const std::uint32_t> order = sort_grid_.points_in_cell_order();
   // Integrator scratch follows the particles.
-  std::vector<Vec3> ev(nm), ew(nm);
-  for (std::size_t k = 0; k < nm; ++k) {
-    ev[k] = eval_velocity_m_s_[order[k]];
-    ew[k] = eval_angular_velocity_rad_s_[order[k]];
+  sort_scratch_.resize(nm);
+  for (std::vector<Vec3>* v : {&eval_velocity_m_s_, &eval_angular_velocity_rad_s_}) {
+    for (std::size_t k = 0; k < nm; ++k) sort_scratch_[k] = (*v)[order[k]];
+    std::copy(sort_scratch_.begin(), sort_scratch_.end(), v->begin());
   }
-  std::copy(ev.begin(), ev.end(), eval_velocity_m_s_.begin());
-  std::copy(ew.begin(), ew.end(), eval_angular_velocity_rad_s_.begin());
   particles_.permute_moving(order);
 }
 
-HistorySnapshot Simulation::touching_pair_histories() const {
-  HistorySnapshot snap;
+void Simulation::collect_pair_histories(HistorySnapshot& snap) const {
+  snap.clear();
   const auto id = particles_.id();
   for (std::size_t k = 0; k < pairs_.size(); ++k)
     if (pair_touching_[k]) snap.add(particle_pair_key(id[pairs_.owner[k]], id[pairs_.partner[k]]), pair_history_[k]);
   snap.finish();
+}
+
+HistorySnapshot Simulation::touching_pair_histories() const {
+  HistorySnapshot snap;
+  collect_pair_histories(snap);
   return snap;
 }
 
 void Simulation::rebuild_neighbors() {
-  // 1. Keep the history of touching contacts, keyed by persistent ids.
-  HistorySnapshot pair_snapshot = touching_pair_histories();
-  HistorySnapshot wall_snapshot;
+  // 1. Keep the history of touching contacts, keyed by persistent ids (in buffers kept between
+  //    rebuilds: no allocation once they have grown).
+  collect_pair_histories(pair_snapshot_);
+  HistorySnapshot& pair_snapshot = pair_snapshot_;
+  HistorySnapshot& wall_snapshot = wall_snapshot_;
   {
     const auto id = particles_.id();
+    wall_snapshot.clear();
     for (std::size_t k = 0; k < wall_contact_particle_.size(); ++k)
       if (wall_touching_[k])
         wall_snapshot.add({id[wall_contact_particle_[k]], wall_contact_wall_[k]}, wall_history_[k]);
@@ -192,12 +195,17 @@ void Simulation::rebuild_neighbors() {
   PairSearchInput in{particles_.position_m(), particles_.radius_m(), nm, skin_m_, settings_.parallel_min_items};
   build_pair_list(in, fixed_index_, grid_, pairs_);
   const std::size_t np = pairs_.size();
+  reserve_headroom(pair_history_, np);
   pair_history_.resize(np);
+  reserve_headroom(pair_touching_, np);
   pair_touching_.assign(np, 0);
   owner_force_sum_n_.resize(nm);
   owner_torque_sum_n_m_.resize(nm);
   // Zeroed, not just sized: the gather multiplies open slots by 0 (contact_forces.cpp).
   const std::size_t n_partner_slots = pairs_.partner_pairs.size();
+  reserve_headroom(partner_touching_, n_partner_slots);
+  reserve_headroom(partner_force_n_, n_partner_slots);
+  reserve_headroom(partner_torque_n_m_, n_partner_slots);
   partner_touching_.assign(n_partner_slots, 0);
   partner_force_n_.assign(n_partner_slots, Vec3::Zero());
   partner_torque_n_m_.assign(n_partner_slots, Vec3::Zero());
@@ -228,7 +236,10 @@ void Simulation::rebuild_neighbors() {
     wall_contact_start_[i + 1] = static_cast<std::uint32_t>(wall_contact_particle_.size());
   }
   const std::size_t nw = wall_contact_particle_.size();
+  for (auto* v : {&wall_force_n_, &wall_torque_n_m_}) reserve_headroom(*v, nw);
+  reserve_headroom(wall_history_, nw);
   wall_history_.resize(nw);
+  reserve_headroom(wall_touching_, nw);
   wall_touching_.assign(nw, 0);
   wall_force_n_.resize(nw);
   wall_torque_n_m_.resize(nw);

@@ -140,6 +140,7 @@ class Simulation {
   void gather_forces(double half_kick_dt_s);
   void refresh();  // rebuild and recompute forces at the current state, no history increment
   void spatial_sort();
+  void collect_pair_histories(HistorySnapshot& snap) const;  // touching pairs' histories, by ids
 
   SimulationSettings settings_;
   std::vector<Material> materials_;
@@ -177,6 +178,12 @@ class Simulation {
   std::vector<ContactHistory> wall_history_;
   std::vector<std::uint8_t> wall_touching_;
   std::vector<Vec3> wall_force_n_, wall_torque_n_m_;
+
+  // Scratch of rebuild_neighbors and spatial_sort, kept between rebuilds so that a step
+  // allocates nothing once the arrays have grown to the run's size.
+  HistorySnapshot pair_snapshot_, wall_snapshot_;
+  CellGrid sort_grid_;
+  std::vector<Vec3> sort_scratch_;
 };
 
 }  // namespace scree

@@ -14,6 +14,12 @@ target_link_libraries(scree_engine_tests PRIVATE scree_engine GTest::gtest_main)
 target_include_directories(scree_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(scree_engine_tests DISCOVERY_TIMEOUT 60)
 
+# Its own program: it replaces the global operator new with a counting one.
+add_executable(scree_no_allocation_tests engine/no_allocation_test.cpp)
+target_link_libraries(scree_no_allocation_tests PRIVATE scree_engine GTest::gtest_main)
+target_include_directories(scree_no_allocation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(scree_no_allocation_tests DISCOVERY_TIMEOUT 60)
+
 # Test folders with their own CMakeLists.txt.
 foreach(module ${SCREE_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

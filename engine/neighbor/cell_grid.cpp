@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/reserve_headroom.hpp"
+
 namespace scree {
 
 void CellGrid::build(std::span<const Vec3> points, double min_cell, std::size_t max_cells) {
@@ -30,6 +32,8 @@ void CellGrid::build(std::span<const Vec3> points, double min_cell, std::size_t 
   nz_ = static_cast<int>(std::floor(extent.z() / h)) + 1;
   const std::size_t cells = static_cast<std::size_t>(nx_) * ny_ * nz_;
 
+  reserve_headroom(start_, cells + 1);
+  reserve_headroom(fill_, cells);
   start_.assign(cells + 1, 0);
   point_cell_.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -40,9 +44,9 @@ void CellGrid::build(std::span<const Vec3> points, double min_cell, std::size_t 
   }
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   sorted_.resize(points.size());
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  fill_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < points.size(); ++i)
-    sorted_[fill[point_cell_[i]]++] = static_cast<std::uint32_t>(i);
+    sorted_[fill_[point_cell_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 std::array<int, 3> CellGrid::cell_of(const Vec3& p) const {

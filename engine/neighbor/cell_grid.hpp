@@ -30,12 +30,16 @@ class CellGrid {
     return {sorted_.data() + start_[linear_index], sorted_.data() + start_[linear_index + 1]};
   }
   std::span<const std::uint32_t> cell_index_of_point() const { return point_cell_; }
+  // Every point's index, cell by cell in linear cell order, in index order within a cell: the
+  // order a stable sort by cell index gives.
+  std::span<const std::uint32_t> points_in_cell_order() const { return sorted_; }
 
  private:
   Vec3 origin_m_ = Vec3::Zero();
   double cell_size_m_ = 1.0;
   int nx_ = 1, ny_ = 1, nz_ = 1;
   std::vector<std::uint32_t> start_, sorted_, point_cell_;
+  std::vector<std::uint32_t> fill_;  // the counting sort's write cursors (kept: no allocation per build)
 };
 
 }  // namespace scree

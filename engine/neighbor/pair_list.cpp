@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/parallel_for.hpp"
+#include "core/reserve_headroom.hpp"
 
 namespace scree {
 
@@ -27,12 +28,14 @@ void build_partner_index(std::size_t moving_count, PairList& out) {
   for (std::size_t k = 0; k < out.size(); ++k)
     if (out.partner[k] < moving_count) ++out.partner_start[out.partner[k] + 1];
   for (std::size_t j = 0; j < moving_count; ++j) out.partner_start[j + 1] += out.partner_start[j];
+  reserve_headroom(out.partner_pairs, out.partner_start[moving_count]);
   out.partner_pairs.resize(out.partner_start[moving_count]);
+  reserve_headroom(out.partner_slot, out.size());
   out.partner_slot.assign(out.size(), 0);
-  std::vector<std::uint32_t> fill(out.partner_start.begin(), out.partner_start.end() - 1);
+  out.partner_fill.assign(out.partner_start.begin(), out.partner_start.end() - 1);
   for (std::size_t k = 0; k < out.size(); ++k) {
     if (out.partner[k] >= moving_count) continue;
-    const std::uint32_t q = fill[out.partner[k]]++;
+    const std::uint32_t q = out.partner_fill[out.partner[k]]++;
     out.partner_pairs[q] = static_cast<std::uint32_t>(k);
     out.partner_slot[k] = q;
   }
@@ -86,6 +89,8 @@ void build_pair_list(const PairSearchInput& in, const FixedParticleIndex& fixed,
     out.owner_start[i + 1] = count;
   });
   for (std::size_t i = 0; i < nm; ++i) out.owner_start[i + 1] += out.owner_start[i];
+  reserve_headroom(out.owner, out.owner_start[nm]);
+  reserve_headroom(out.partner, out.owner_start[nm]);
   out.owner.resize(out.owner_start[nm]);
   out.partner.resize(out.owner_start[nm]);
   parallel_for_dynamic(nm, team, 256, [&](std::size_t i) {

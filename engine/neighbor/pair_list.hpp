@@ -25,6 +25,7 @@ struct PairList {
   // the contact loop writes the partner's share of pair k at q, so that each particle gathers its
   // partner shares from contiguous memory (partner_start[j] .. partner_start[j+1]).
   std::vector<std::uint32_t> partner_slot;
+  std::vector<std::uint32_t> partner_fill;  // scratch of the build (kept: no allocation per rebuild)
   std::size_t size() const { return owner.size(); }
 };
 

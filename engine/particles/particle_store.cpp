@@ -69,12 +69,26 @@ void ParticleStore::swap_particles(std::size_t a, std::size_t b) {
 }
 
 void ParticleStore::permute_moving(std::span<const std::uint32_t> order) {
+  // In place, cycle by cycle (new v[k] = old v[order[k]]), so that a spatial sort allocates
+  // nothing: each cycle's first value waits in `first` while the others move up the cycle.
   const std::size_t n = moving_count_;
   for_each_array([&](auto& v) {
-    using T = typename std::decay_t<decltype(v)>::value_type;
-    std::vector<T> moved(n);
-    for (std::size_t k = 0; k < n; ++k) moved[k] = v[order[k]];
-    std::copy(moved.begin(), moved.end(), v.begin());
+    permute_done_.assign(n, 0);
+    for (std::size_t start = 0; start < n; ++start) {
+      if (permute_done_[start]) continue;
+      auto first = v[start];
+      std::size_t k = start;
+      for (;;) {
+        permute_done_[k] = 1;
+        const std::size_t from = order[k];
+        if (from == start) {
+          v[k] = first;
+          break;
+        }
+        v[k] = v[from];
+        k = from;
+      }
+    }
   });
 }
 
@@ -113,6 +127,7 @@ std::size_t ParticleStore::bytes_per_particle() const {
   add_bytes(material_);
   add_bytes(species_);
   add_bytes(id_);
+  add_bytes(permute_done_);
   return size() == 0 ? 0 : bytes / size();
 }
 

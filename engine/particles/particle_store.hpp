@@ -84,6 +84,7 @@ class ParticleStore {
       inverse_inertia_per_kg_m2_;
   std::vector<std::uint16_t> material_, species_;
   std::vector<ParticleId> id_;
+  std::vector<std::uint8_t> permute_done_;  // scratch of permute_moving (kept: no allocation per sort)
 };
 
 }  // namespace scree

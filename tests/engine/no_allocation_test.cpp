@@ -1,0 +1,90 @@
+// The time step allocates nothing once a run's arrays have grown (issue 7: "no allocation in the
+// step"): neighbour rebuilds, spatial sorts and contact bookkeeping reuse their buffers.
+//
+// This file is its own test program: it replaces the global operator new with one that counts
+// calls, which would be wrong to impose on the other tests. The counter is the one global here;
+// operator new is global by definition, so its hook has to be too.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "core/rng.hpp"
+#include "engine/test_scene.hpp"
+
+namespace {
+std::atomic<long> operator_new_calls{0};
+
+void* counted_allocation(std::size_t bytes) {
+  operator_new_calls.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(bytes == 0 ? 1 : bytes)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t bytes) { return counted_allocation(bytes); }
+void* operator new[](std::size_t bytes) { return counted_allocation(bytes); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace scree {
+namespace {
+
+std::vector<Wall> closed_box(double length_m) {
+  const Vec3 o = Vec3::Zero(), ex(length_m, 0, 0), ey(0, length_m, 0), ez(0, 0, length_m);
+  return {Wall::rectangle(o, ex, ey, 0),  Wall::rectangle(ez, ex, ey, 0), Wall::rectangle(o, ey, ez, 0),
+          Wall::rectangle(ex, ey, ez, 0), Wall::rectangle(o, ex, ez, 0),  Wall::rectangle(ey, ex, ez, 0)};
+}
+
+// A granular gas in a closed 0.1 m box over a bed of fixed spheres: 512 moving grains of 3-4.5 mm
+// at up to 1 m/s, no gravity, elastic (restitution 1): the grains keep moving, the lists are
+// rebuilt often, and the number of listed pairs stays about the same (≈ 220) once it has mixed.
+Simulation make_gas(int threads) {
+  omp_set_num_threads(threads);
+  Rng rng(11);
+  ParticleStore store;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 8; ++k)
+        store.add(test::sphere(Vec3(0.008 + 0.012 * i, 0.008 + 0.012 * j, 0.016 + 0.0105 * k),
+                               rng.uniform(0.003, 0.0045), 2650,
+                               Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))));
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      ParticleInit base = test::sphere(Vec3(0.0025 + 0.005 * i, 0.0025 + 0.005 * j, 0.0025), 0.0025, 2650);
+      base.fixed = true;
+      store.add(base);
+    }
+  SimulationSettings s;
+  s.gravity_m_s2 = Vec3::Zero();
+  s.rolling_model = RollingModel::epsd2;
+  s.parallel_min_items = 1;  // the parallel loops too, when the test runs with two threads
+  return Simulation(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.3, 0.1, 1.0}),
+                    std::move(store), closed_box(0.1));
+}
+
+void expect_no_allocation_after_warm_up(int threads) {
+  Simulation sim = make_gas(threads);
+  sim.run_steps(5000);  // the arrays grow to the run's size
+  const std::uint64_t rebuilds_before = sim.neighbor_rebuilds();
+  const long news_before = operator_new_calls.load();
+  sim.run_steps(10000);
+  const long news = operator_new_calls.load() - news_before;
+  const std::uint64_t rebuilds = sim.neighbor_rebuilds() - rebuilds_before;
+  EXPECT_GE(rebuilds, 2u * static_cast<std::uint64_t>(sim.settings().sort_every_rebuilds))
+      << "the window must hold rebuilds and spatial sorts";
+  EXPECT_EQ(news, 0) << news << " allocations in 10000 steps with " << rebuilds << " rebuilds, " << threads
+                     << " thread(s)";
+  EXPECT_GT(sim.diagnostics().kinetic_energy_total_j(), 0.0);
+}
+
+TEST(NoAllocation, StepsWithRebuildsAndSortsAllocateNothingOnOneThread) { expect_no_allocation_after_warm_up(1); }
+
+TEST(NoAllocation, StepsWithRebuildsAndSortsAllocateNothingOnTwoThreads) { expect_no_allocation_after_warm_up(2); }
+
+}  // namespace
+}  // namespace scree
