@@ -325,7 +325,8 @@ MemoryUsage Simulation::memory_usage() const {
   u.particle_bytes = particles_.bytes_per_particle() * n +
                      (eval_velocity_m_s_.capacity() + eval_angular_velocity_rad_s_.capacity() +
                       position_at_build_m_.capacity() + owner_force_sum_n_.capacity() +
-                      owner_torque_sum_n_m_.capacity()) * sizeof(Vec3);
+                      owner_torque_sum_n_m_.capacity() + sort_scratch_.capacity()) * sizeof(Vec3) +
+                     grid_.capacity_bytes() + sort_grid_.capacity_bytes();
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
   u.contact_bytes = bytes(pairs_.owner) + bytes(pairs_.partner) + bytes(pairs_.owner_start) +
                     bytes(pairs_.partner_start) + bytes(pairs_.partner_pairs) + bytes(pairs_.partner_slot) + bytes(pair_history_) +
@@ -333,7 +334,8 @@ MemoryUsage Simulation::memory_usage() const {
                     bytes(partner_touching_) + bytes(partner_force_n_) + bytes(partner_torque_n_m_) +
                     bytes(wall_contact_start_) +
                     bytes(wall_contact_particle_) + bytes(wall_contact_wall_) + bytes(wall_history_) +
-                    bytes(wall_touching_) + bytes(wall_force_n_) + bytes(wall_torque_n_m_);
+                    bytes(wall_touching_) + bytes(wall_force_n_) + bytes(wall_torque_n_m_) +
+                    bytes(pairs_.partner_fill) + pair_snapshot_.capacity_bytes() + wall_snapshot_.capacity_bytes();
   u.pairs = pairs_.size();
   return u;
 }

@@ -78,8 +78,8 @@ struct Diagnostics {
 };
 
 struct MemoryUsage {
-  std::size_t particle_bytes = 0;  // store and integrator arrays
-  std::size_t contact_bytes = 0;   // pair lists, histories, per-pair results, grid
+  std::size_t particle_bytes = 0;  // store, integrator arrays, cell grids, sort scratch
+  std::size_t contact_bytes = 0;   // pair lists, histories, per-pair results, rebuild snapshots
   std::size_t pairs = 0;
 };
 

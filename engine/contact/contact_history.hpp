@@ -43,6 +43,7 @@ class HistorySnapshot {
     return (it != entries_.end() && it->key == key) ? it->history : ContactHistory{};
   }
   std::size_t size() const { return entries_.size(); }
+  std::size_t capacity_bytes() const { return entries_.capacity() * sizeof(Entry); }
 
  private:
   struct Entry {

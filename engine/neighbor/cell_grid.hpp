@@ -33,6 +33,10 @@ class CellGrid {
   // Every point's index, cell by cell in linear cell order, in index order within a cell: the
   // order a stable sort by cell index gives.
   std::span<const std::uint32_t> points_in_cell_order() const { return sorted_; }
+  // Bytes held by the grid's arrays (capacities).
+  std::size_t capacity_bytes() const {
+    return (start_.capacity() + sorted_.capacity() + point_cell_.capacity() + fill_.capacity()) * sizeof(std::uint32_t);
+  }
 
  private:
   Vec3 origin_m_ = Vec3::Zero();
