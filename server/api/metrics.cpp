@@ -47,12 +47,17 @@ void Metrics::job_throughput(std::int64_t job_id, double particle_steps_per_s) {
     throughput_[job_id] = particle_steps_per_s;
 }
 
-std::string Metrics::render(const std::map<std::string, std::int64_t>& jobs_by_state, int workers_busy,
+std::string Metrics::render(const std::map<std::string, std::int64_t>& jobs_by_state,
+                            const std::map<std::string, std::int64_t>& calibrations_by_state, int workers_busy,
                             int workers) const {
   std::ostringstream o;
   o.precision(12);
   o << "# HELP scree_jobs Jobs in the database by state.\n# TYPE scree_jobs gauge\n";
   for (const auto& [state, n] : jobs_by_state) o << "scree_jobs{state=\"" << state << "\"} " << n << "\n";
+  o << "# HELP scree_calibrations Calibrations (discrepancy workflow) in the database by state.\n"
+    << "# TYPE scree_calibrations gauge\n";
+  for (const auto& [state, n] : calibrations_by_state)
+    o << "scree_calibrations{state=\"" << state << "\"} " << n << "\n";
   const auto queued = jobs_by_state.find("queued");
   o << "# HELP scree_queue_length Jobs waiting for a worker.\n# TYPE scree_queue_length gauge\n"
     << "scree_queue_length " << (queued == jobs_by_state.end() ? 0 : queued->second) << "\n";

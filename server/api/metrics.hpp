@@ -17,8 +17,10 @@ class Metrics {
   // The latest throughput of a running job (particle-steps per wall second); erase with < 0.
   void job_throughput(std::int64_t job_id, double particle_steps_per_s);
 
-  // The exposition text; jobs_by_state from the database.
-  std::string render(const std::map<std::string, std::int64_t>& jobs_by_state, int workers_busy, int workers) const;
+  // The exposition text; jobs_by_state and calibrations_by_state from the database.
+  std::string render(const std::map<std::string, std::int64_t>& jobs_by_state,
+                     const std::map<std::string, std::int64_t>& calibrations_by_state, int workers_busy,
+                     int workers) const;
 
  private:
   mutable std::mutex mutex_;

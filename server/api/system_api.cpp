@@ -31,9 +31,13 @@ Response healthz(ApiContext& ctx) {
 }
 
 Response metrics(ApiContext& ctx) {
-  const auto counts = ctx.store.read([](Db& db) { return count_by_status(db); });
+  std::map<std::string, std::int64_t> calibrations;
+  const auto counts = ctx.store.read([&](Db& db) {
+    calibrations = count_by_status(db, CountedTable::calibrations);
+    return count_by_status(db);
+  });
   return text_response("text/plain; version=0.0.4; charset=utf-8",
-                       ctx.metrics.render(counts, ctx.pool.busy(), ctx.pool.workers()));
+                       ctx.metrics.render(counts, calibrations, ctx.pool.busy(), ctx.pool.workers()));
 }
 
 }  // namespace

@@ -209,10 +209,11 @@ int requeue_running(Db& db, const std::string& now) {
   return db.changes();
 }
 
-std::map<std::string, std::int64_t> count_by_status(Db& db) {
+std::map<std::string, std::int64_t> count_by_status(Db& db, CountedTable table) {
   std::map<std::string, std::int64_t> out;
   for (const char* k : kJobStatuses) out[k] = 0;
-  Statement s = db.prepare("SELECT status, count(*) FROM jobs GROUP BY status");
+  Statement s = db.prepare(table == CountedTable::jobs ? "SELECT status, count(*) FROM jobs GROUP BY status"
+                                                       : "SELECT status, count(*) FROM calibrations GROUP BY status");
   while (s.step()) out[s.text(0)] = s.int64(1);
   return out;
 }

@@ -123,6 +123,9 @@ CancelResult request_cancel(Db& db, std::int64_t id, const std::string& now);
 // Crash recovery at start: running jobs go back to the queue (cancelled if a cancel was pending).
 int requeue_running(Db& db, const std::string& now);
 
-std::map<std::string, std::int64_t> count_by_status(Db& db);
+// Rows per status of the jobs table, or of the calibrations table (the same statuses); every
+// status is present, 0 when it has no row.
+enum class CountedTable { jobs, calibrations };
+std::map<std::string, std::int64_t> count_by_status(Db& db, CountedTable table = CountedTable::jobs);
 
 }  // namespace scree::server

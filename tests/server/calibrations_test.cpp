@@ -60,6 +60,9 @@ TEST(CalibrationsApi, EndToEndThenAnIdenticalSecondCalibrationRunsNothingNew) {
   EXPECT_EQ(p["jobs_submitted"].get<long long>() + p["cache_hits"].get<long long>(), p["simulations_total"].get<long long>());
   ASSERT_TRUE(done["verdict"].is_object());
   EXPECT_TRUE(kVerdicts.contains(done["verdict"]["kind"].get<std::string>())) << done["verdict"].dump();
+  // Operators see it in /metrics.
+  const std::string metrics = http(port, "GET", "/metrics").body;
+  EXPECT_NE(metrics.find("scree_calibrations{state=\"succeeded\"} 1"), std::string::npos) << metrics;
 
   // The report: schema keys scripts rely on; its simulation count is the number of linked jobs.
   const HttpReply report = http(port, "GET", "/v1/calibrations/" + std::to_string(id) + "/report");

@@ -162,6 +162,7 @@ TEST_F(JobsApi, MetricsCountRequestsByRouteAndJobsByState) {
       << m.body;
   EXPECT_NE(m.body.find("scree_queue_length 0"), std::string::npos);
   EXPECT_NE(m.body.find("scree_jobs{state=\"succeeded\"}"), std::string::npos);
+  EXPECT_NE(m.body.find("scree_calibrations{state=\"running\"} 0"), std::string::npos) << m.body;
 }
 
 }  // namespace
