@@ -16,6 +16,7 @@ with F the fraction of the code's own deposit mass upstream of x (m).
 import argparse
 import json
 import math
+import random
 import sys
 
 DEFAULT_SEGMENTS = [{"length_m": 2.0, "angle_deg": 38.3}, {"length_m": 1.5, "angle_deg": 17.5},
@@ -142,6 +143,57 @@ def summary(grains):
             "x95_m": quantile(grains, 0.95), "x99_m": quantile(grains, 0.99)}
 
 
+def mean_sd(values):
+    n = len(values)
+    mean = sum(values) / n
+    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1)) if n > 1 else 0.0
+    return mean, sd
+
+
+def ensemble_difference(runs_b, runs_a, resamples=2000, seed=20261215):
+    """Two ensembles of deposits (lists of runs, each a list of grains). The x95 of each run, their
+    means and the relative difference B vs A of the means; the same for the pooled deposits (all
+    runs' grains together) and their W1. Intervals: percentile bootstrap over runs (each ensemble
+    resampled with replacement, seeded, so the numbers repeat), 90 % two-sided, i.e. the
+    two one-sided tests of equivalence at the 5 % level (Schuirmann 1987, J. Pharmacokin.
+    Biopharm. 15, 657) when both bounds lie inside +-5 %. Pooled deposits are resampled fewer
+    times (W1 over thousands of grains is the slow part)."""
+    x95_b = [quantile(g, 0.95) for g in runs_b]
+    x95_a = [quantile(g, 0.95) for g in runs_a]
+    mb, sb = mean_sd(x95_b)
+    ma, sa = mean_sd(x95_a)
+    rng = random.Random(seed)
+
+    def pick(values):
+        return [values[rng.randrange(len(values))] for _ in values]
+
+    def interval(samples):
+        samples = sorted(samples)
+        return [samples[int(0.05 * (len(samples) - 1))], samples[int(math.ceil(0.95 * (len(samples) - 1)))]]
+
+    mean_diff = [100.0 * (sum(b) / len(b) / (sum(a) / len(a)) - 1.0) for b, a in
+                 ((pick(x95_b), pick(x95_a)) for _ in range(resamples))]
+    index_b, index_a = list(range(len(runs_b))), list(range(len(runs_a)))
+    pooled_diff, pooled_w1 = [], []
+    for _ in range(max(resamples // 10, 100)):
+        gb = [g for k in pick(index_b) for g in runs_b[k]]
+        ga = [g for k in pick(index_a) for g in runs_a[k]]
+        pooled_diff.append(100.0 * (quantile(gb, 0.95) / quantile(ga, 0.95) - 1.0))
+        pooled_w1.append(w1(gb, ga))
+    all_b = [g for run in runs_b for g in run]
+    all_a = [g for run in runs_a for g in run]
+    e = {"runs_b": len(runs_b), "runs_a": len(runs_a),
+         "x95_mean_b_m": mb, "x95_sd_b_m": sb, "x95_se_b_m": sb / math.sqrt(len(x95_b)),
+         "x95_mean_a_m": ma, "x95_sd_a_m": sa, "x95_se_a_m": sa / math.sqrt(len(x95_a)),
+         "x95_mean_diff_percent": 100.0 * (mb / ma - 1.0), "x95_mean_diff_percent_90": interval(mean_diff),
+         "pooled_x95_b_m": quantile(all_b, 0.95), "pooled_x95_a_m": quantile(all_a, 0.95),
+         "pooled_w1_m": w1(all_b, all_a), "pooled_w1_m_90": interval(pooled_w1)}
+    e["pooled_x95_diff_percent"] = 100.0 * (e["pooled_x95_b_m"] / e["pooled_x95_a_m"] - 1.0)
+    e["pooled_x95_diff_percent_90"] = interval(pooled_diff)
+    e["within_5_percent_shown"] = all(-5.0 <= v <= 5.0 for v in e["x95_mean_diff_percent_90"] + e["pooled_x95_diff_percent_90"])
+    return e
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("spec")
@@ -158,6 +210,10 @@ def main(argv):
     ap.add_argument("--band", action="append", default=[], metavar="REF:L1,L2,...",
                     help="a perturbation band: W1 and x95 of each Lk against REF, and the spread of x95 over "
                          "REF and all Lk (repeatable)")
+    ap.add_argument("--ensemble", action="append", default=[], metavar="B=L1,L2,...:A=M1,M2,...",
+                    help="two ensembles of runs (e.g. LIGGGHTS's and Scree's from perturbed states): mean x95 "
+                         "of each run +- standard error, the difference B vs A in %% with a 90 %% bootstrap "
+                         "interval, and whether that interval lies within +-5 %% (repeatable)")
     args = ap.parse_args(argv)
     with open(args.spec) as f:
         spec = json.load(f)
@@ -216,6 +272,23 @@ def main(argv):
               "%.4f .. %.4f m (range %.1f %% of the mean %.4f m)" %
               (ref, len(members), spread["w1_m_max"], spread["x95_diff_percent_max_abs"], len(x95),
                spread["x95_min_m"], spread["x95_max_m"], spread["x95_range_percent_of_mean"], mean))
+    result["ensembles"] = {}
+    for item in args.ensemble:
+        (name_b, runs_b), (name_a, runs_a) = [(g.partition("=")[0], [m for m in g.partition("=")[2].split(",") if m])
+                                              for g in item.split(":", 1)]
+        e = ensemble_difference([by_label[m] for m in runs_b], [by_label[m] for m in runs_a])
+        result["ensembles"]["%s vs %s" % (name_b, name_a)] = e
+        print("ensemble %s (%d runs) vs %s (%d runs):" % (name_b, e["runs_b"], name_a, e["runs_a"]))
+        print("  x95 per run: %.4f +- %.4f m (SD %.4f) vs %.4f +- %.4f m (SD %.4f); difference of the means "
+              "%+.1f %%, 90 %% interval [%+.1f, %+.1f] %%" %
+              (e["x95_mean_b_m"], e["x95_se_b_m"], e["x95_sd_b_m"], e["x95_mean_a_m"], e["x95_se_a_m"],
+               e["x95_sd_a_m"], e["x95_mean_diff_percent"], *e["x95_mean_diff_percent_90"]))
+        print("  pooled deposits: x95 %.4f vs %.4f m, %+.1f %%, 90 %% interval [%+.1f, %+.1f] %%; W1 %.4f m "
+              "(90 %% interval [%.4f, %.4f])" %
+              (e["pooled_x95_b_m"], e["pooled_x95_a_m"], e["pooled_x95_diff_percent"],
+               *e["pooled_x95_diff_percent_90"], e["pooled_w1_m"], *e["pooled_w1_m_90"]))
+        print("  x95 within 5 %% (both 90 %% intervals inside +-5 %%, i.e. two one-sided tests at 5 %%): %s" %
+              ("SHOWN" if e["within_5_percent_shown"] else "not shown"))
     if args.json:
         with open(args.json, "w") as f:
             json.dump(result, f, indent=1)
