@@ -9,25 +9,15 @@
 #include "calibrate/report_json.hpp"
 #include "calibrate/workflow.hpp"
 #include "spec/job_spec_json.hpp"
+#include "support/reduced_flume.hpp"
 #include "synthetic_experiment.hpp"
 
 namespace scree::calibrate {
 namespace {
 
+// The reduced flume of tests/support, run for 1.5 s with 0.8 kg of grains.
 JobSpec reduced_flume() {
-  const char* text = R"({
-    "name": "reduced-flume",
-    "flume": {"width_m": 0.1, "side_wall_height_m": 0.12,
-              "segments": [{"length_m": 0.3, "angle_deg": 32}, {"length_m": 1.0, "angle_deg": 0}],
-              "tank": {"length_m": 0.1, "wall_height_m": 0.2}, "base": {"kind": "flat"}},
-    "material": {"youngs_modulus_pa": 5e6, "poisson_ratio": 0.25},
-    "species": [{"name": "grains", "mass_kg": 0.8, "diameter_min_m": 0.012, "diameter_max_m": 0.016}],
-    "contact": {"rolling_model": "none", "flow_base": {"friction": 0.45}},
-    "run": {"end_time_s": 1.5, "output_interval_s": 0.25, "settle_max_time_s": 0.25,
-            "at_rest": {"max_speed_m_s": 0.03, "hold_s": 0.1, "min_time_s": 0.3}},
-    "observables": {"deposit_bin_width_m": 0.025}
-  })";
-  ParseResult parsed = parse_job_spec_text(text);
+  ParseResult parsed = parse_job_spec(::scree::test::reduced_flume_spec(1.5, 0.8));
   EXPECT_TRUE(parsed.spec) << format_field_errors(parsed.errors);
   return *parsed.spec;
 }

@@ -2,8 +2,14 @@
 include(GoogleTest)
 find_package(ZLIB REQUIRED)
 
+# The harness: the client binary's runs, on tests/support's server process and temporary directory.
+add_library(scree_client_harness STATIC client_harness.cpp)
+target_link_libraries(scree_client_harness PUBLIC scree_test_support nlohmann_json::nlohmann_json)
+target_compile_definitions(scree_client_harness PRIVATE
+  SCREE_CLIENT_PATH="$<TARGET_FILE:scree>"
+  SCREE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
 add_executable(scree_client_tests
-  client_harness.cpp
   png_check.cpp
   offline_test.cpp
   raster_test.cpp
@@ -11,22 +17,13 @@ add_executable(scree_client_tests
   results_test.cpp
   experiments_test.cpp
 )
-target_link_libraries(scree_client_tests PRIVATE scree_client_raster nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest_main)
-target_compile_definitions(scree_client_tests PRIVATE
-  SCREE_CLIENT_PATH="$<TARGET_FILE:scree>"
-  SCREE_SERVER_PATH="$<TARGET_FILE:scree-server>"
-  SCREE_SIM_PATH="$<TARGET_FILE:scree-sim>"
-  SCREE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_link_libraries(scree_client_tests PRIVATE scree_client_harness scree_client_raster nlohmann_json::nlohmann_json
+  ZLIB::ZLIB GTest::gtest_main)
 add_dependencies(scree_client_tests scree scree-server scree-sim)
 gtest_discover_tests(scree_client_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
 # scree calibrate against a server that runs the reduced DEM flume (a handful of short runs).
-add_executable(scree_client_calibration_tests client_harness.cpp calibrations_test.cpp)
-target_link_libraries(scree_client_calibration_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(scree_client_calibration_tests PRIVATE
-  SCREE_CLIENT_PATH="$<TARGET_FILE:scree>"
-  SCREE_SERVER_PATH="$<TARGET_FILE:scree-server>"
-  SCREE_SIM_PATH="$<TARGET_FILE:scree-sim>"
-  SCREE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_executable(scree_client_calibration_tests calibrations_test.cpp)
+target_link_libraries(scree_client_calibration_tests PRIVATE scree_client_harness GTest::gtest_main)
 add_dependencies(scree_client_calibration_tests scree scree-server scree-sim)
 gtest_discover_tests(scree_client_calibration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS slow)

@@ -17,62 +17,15 @@ namespace scree::client::test {
 
 namespace fs = std::filesystem;
 
-TempDir::TempDir() {
-  std::string templ = (fs::temp_directory_path() / "scree-client-test-XXXXXX").string();
-  if (!::mkdtemp(templ.data())) throw std::runtime_error("mkdtemp failed");
-  path_ = templ;
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  fs::remove_all(path_, ec);
-}
-
-Server::Server(const fs::path& db_path, const std::vector<std::string>& extra_args) {
-  std::vector<std::string> args = {SCREE_SERVER_PATH, "--db", db_path.string(), "--listen", "127.0.0.1:0",
-                                   "--workers", "1", "--threads-per-job", "1", "--sim", SCREE_SIM_PATH,
-                                   "--progress-interval-s", "0.2"};
-  args.insert(args.end(), extra_args.begin(), extra_args.end());
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  int out[2];
-  if (::pipe2(out, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
-  const std::string log_path = db_path.string() + ".log";
-  pid_ = ::fork();
-  if (pid_ == 0) {
-    ::dup2(out[1], STDOUT_FILENO);
-    const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (log >= 0) ::dup2(log, STDERR_FILENO);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  ::close(out[1]);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
-  std::string text;
-  while (text.find('\n') == std::string::npos && std::chrono::steady_clock::now() < deadline) {
-    pollfd p{out[0], POLLIN, 0};
-    if (::poll(&p, 1, 200) <= 0) continue;
-    char buf[256];
-    const ssize_t n = ::read(out[0], buf, sizeof buf);
-    if (n <= 0) break;
-    text.append(buf, static_cast<std::size_t>(n));
-  }
-  ::close(out[0]);
-  const auto nl = text.find('\n');
-  if (nl == std::string::npos) throw std::runtime_error("scree-server printed no listening line: '" + text + "'");
-  const std::string line = text.substr(0, nl);
-  port_ = std::stoi(line.substr(line.rfind(':') + 1));
-}
-
-Server::~Server() {
-  if (pid_ <= 0) return;
-  ::kill(pid_, SIGTERM);
-  int status = 0;
-  ::waitpid(pid_, &status, 0);
-}
-
 namespace {
+
+// One worker; --http-threads not passed: the client tests run the server with its default.
+::scree::test::ServerConfig client_server_config(const fs::path& db_path, const std::vector<std::string>& extra_args) {
+  ::scree::test::ServerConfig config(db_path, 1, extra_args);
+  config.http_threads = 0;
+  return config;
+}
+
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -96,6 +49,9 @@ void apply_env(const Env& env) {
 int exit_code_of(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
 
 }  // namespace
+
+Server::Server(const fs::path& db_path, const std::vector<std::string>& extra_args)
+    : process_(client_server_config(db_path, extra_args)) {}
 
 ClientRun scree(const std::vector<std::string>& args, const Env& env) {
   TempDir dir;
@@ -223,27 +179,6 @@ nlohmann::json tiny_spec(const std::string& name, double end_time_s) {
   spec["run"]["end_time_s"] = end_time_s;
   spec["run"]["settle_max_time_s"] = 0.2;
   return spec;
-}
-
-nlohmann::json experiment_doc() {
-  return {
-      {"name", "phi_l 33 run 1"},
-      {"lab", "test lab"},
-      {"date", "2021-05-13"},
-      {"flume",
-       {{"width_m", 0.2},
-        {"side_wall_height_m", 0.3},
-        {"segments", {{{"length_m", 0.8}, {"angle_deg", 38.3}}, {{"length_m", 0.6}, {"angle_deg", 17.5}},
-                      {{"length_m", 1.2}, {"angle_deg", 0.0}}}}}},
-      {"species",
-       {{{"name", "large"}, {"mass_kg", 1.0}, {"diameter_min_m", 0.04}, {"diameter_max_m", 0.06}},
-        {{"name", "small"}, {"mass_kg", 2.0}, {"diameter_min_m", 0.015}, {"diameter_max_m", 0.025}}}},
-      {"deposit",
-       {{"x_m", {-1.5, -1.4, -1.3, -1.2}},
-        {"cumulative_percent",
-         {{"all", {5.0, 40.0, 80.0, 100.0}}, {"large", {0.0, 30.0, 70.0, 100.0}}, {"small", {8.0, 45.0, 85.0, 100.0}}}}}},
-      {"runout_m", -1.15},
-      {"notes", "synthetic test data"}};
 }
 
 std::string write_json(const fs::path& dir, const std::string& name, const nlohmann::json& doc) {

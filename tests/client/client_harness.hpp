@@ -1,7 +1,7 @@
 #pragma once
-// Test harness for the `scree` client: a temporary directory, a real scree-server on port 0,
-// running the real client binary and capturing its exit code, stdout and stderr, plus tiny job
-// specs and an experiment document.
+// Test harness for the `scree` client: a temporary directory, a real scree-server on port 0 (both
+// from tests/support), running the real client binary and capturing its exit code, stdout and
+// stderr, plus tiny job specs and an experiment document.
 #include <sys/types.h>
 
 #include <filesystem>
@@ -10,32 +10,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/experiment_doc.hpp"
+#include "support/server_process.hpp"
+#include "support/temp_dir.hpp"
+
 namespace scree::client::test {
 
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
+using ::scree::test::TempDir;
 
- private:
-  std::filesystem::path path_;
-};
-
-// scree-server on 127.0.0.1:0 with one worker (and `extra_args`); stopped (SIGTERM) on destruction.
+// scree-server on 127.0.0.1:0 with one worker, --threads-per-job 1, --progress-interval-s 0.2 (and
+// `extra_args`), its own default of HTTP threads; stopped (SIGTERM) on destruction.
 class Server {
  public:
   explicit Server(const std::filesystem::path& db_path, const std::vector<std::string>& extra_args = {});
-  ~Server();
-  Server(const Server&) = delete;
-  Server& operator=(const Server&) = delete;
-  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_); }
+  std::string url() const { return "http://127.0.0.1:" + std::to_string(process_.port()); }
 
  private:
-  pid_t pid_ = -1;
-  int port_ = 0;
+  ::scree::test::ServerProcess process_;
 };
 
 struct ClientRun {
@@ -74,7 +65,7 @@ class Background {
 nlohmann::json tiny_spec(const std::string& name, double end_time_s = 0.3);
 
 // A valid experiment document (two species as in examples/quick).
-nlohmann::json experiment_doc();
+using ::scree::test::experiment_doc;
 
 // Writes JSON to dir/name; the path.
 std::string write_json(const std::filesystem::path& dir, const std::string& name, const nlohmann::json& doc);

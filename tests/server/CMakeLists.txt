@@ -11,15 +11,13 @@ add_executable(scree_server_unit_tests
   slurm_unit_test.cpp
   static_files_test.cpp
 )
-target_link_libraries(scree_server_unit_tests PRIVATE scree_server_lib GTest::gtest_main)
+target_link_libraries(scree_server_unit_tests PRIVATE scree_server_lib scree_test_support GTest::gtest_main)
 gtest_discover_tests(scree_server_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_library(scree_server_harness STATIC server_harness.cpp)
-target_link_libraries(scree_server_harness PUBLIC Boost::system nlohmann_json::nlohmann_json GTest::gtest Threads::Threads)
-target_compile_definitions(scree_server_harness PRIVATE
-  SCREE_SERVER_PATH="$<TARGET_FILE:scree-server>"
-  SCREE_SIM_PATH="$<TARGET_FILE:scree-sim>"
-  SCREE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_link_libraries(scree_server_harness PUBLIC scree_test_support Boost::system nlohmann_json::nlohmann_json GTest::gtest
+  Threads::Threads)
+target_compile_definitions(scree_server_harness PRIVATE SCREE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 add_executable(scree_server_tests
   jobs_api_test.cpp

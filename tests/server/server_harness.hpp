@@ -1,62 +1,22 @@
 #pragma once
-// Test harness for scree-server: a temporary directory, a real server process on port 0 and a
-// small blocking HTTP client (Boost.Beast), plus tiny job specs that finish in about a second.
-#include <sys/types.h>
-
-#include <filesystem>
+// Test harness for scree-server: a temporary directory and a real server process on port 0 (from
+// tests/support), a small blocking HTTP client (Boost.Beast), plus tiny job specs that finish in
+// about a second.
 #include <map>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "support/server_process.hpp"
+#include "support/temp_dir.hpp"
+
 namespace scree::server::test {
 
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-struct ServerConfig {
-  ServerConfig(std::filesystem::path db, int worker_count = 1, std::vector<std::string> extra = {})
-      : db_path(std::move(db)), workers(worker_count), extra_args(std::move(extra)) {}
-  std::filesystem::path db_path;
-  int workers = 1;
-  std::vector<std::string> extra_args;
-  std::string listen = "127.0.0.1:0";
-};
-
-class ServerProcess {
- public:
-  // Starts scree-server and waits for its "listening on" line; fails the test (throws) if it
-  // does not come within 15 s.
-  explicit ServerProcess(ServerConfig config);
-  ~ServerProcess();
-  ServerProcess(const ServerProcess&) = delete;
-  ServerProcess& operator=(const ServerProcess&) = delete;
-
-  int port() const { return port_; }
-  const std::string& listening_line() const { return line_; }
-  void kill9();
-  // SIGTERM and wait; the exit status (or -1).
-  int terminate();
-
- private:
-  pid_t pid_ = -1;
-  int port_ = 0;
-  std::string line_;
-  std::filesystem::path log_path_;  // the server's stderr; printed when the test has failed
-};
-
-// Runs scree-server with these arguments to completion; its exit code (for refusal checks).
-int run_server_to_exit(const std::vector<std::string>& args, std::string* stderr_text = nullptr);
+using ::scree::test::run_server_to_exit;
+using ::scree::test::ServerConfig;
+using ::scree::test::ServerProcess;
+using ::scree::test::TempDir;
 
 struct HttpReply {
   int status = 0;
