@@ -154,7 +154,7 @@ int run_server(const ServerOptions& o) {
 
   Metrics metrics;
   WorkerPool pool(*store, *executor, metrics, log,
-                  {o.workers, o.threads_per_job, o.progress_interval_s, 1.0});
+                  {o.workers, o.threads_per_job, o.cores, o.progress_interval_s, 1.0});
   ApiContext ctx{*store, pool, metrics, log, keys, o.private_reads, std::string(openapi_text()),
                  std::string(experiment_schema_text()), SCREE_SERVER_VERSION};
   CalibrationRunner calibrations(*store, pool, log);
@@ -192,7 +192,9 @@ int run_server(const ServerOptions& o) {
              slurm->options().work_dir.string() + ", scree-sim " + slurm->options().sim_path);
   else
     log.info("database " + o.db_path + ", " + std::to_string(o.workers) + " worker(s) x " +
-             std::to_string(o.threads_per_job) + " thread(s), scree-sim " + sim);
+             (o.threads_per_job > 0 ? std::to_string(o.threads_per_job) + " thread(s)"
+                                    : "threads chosen per job (" + std::to_string(o.cores) + " cores shared by the jobs in demand)") +
+             ", scree-sim " + sim);
   std::cout << "listening on http://" << host << ":" << bound.port() << std::endl;
 
   std::vector<std::thread> threads;

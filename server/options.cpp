@@ -16,8 +16,9 @@ const char* usage_text() {
          "\n"
          "  --db PATH              SQLite database file (default scree.db; created when missing)\n"
          "  --listen HOST:PORT     address to listen on (default 127.0.0.1:8080; port 0 picks a free port)\n"
-         "  --workers N            jobs run at the same time (default: cores / 4, at least 1)\n"
-         "  --threads-per-job M    OpenMP threads per job (default: cores / workers)\n"
+         "  --workers N            jobs run at the same time (default: one per core)\n"
+         "  --threads-per-job M    OpenMP threads per job (default: chosen as each job starts, the cores\n"
+         "                         shared by the jobs running and queued, at most --workers of them)\n"
          "  --sim PATH             the scree-sim binary (default: next to scree-server)\n"
          "  --max-body-bytes B     largest request body (default 4194304); larger ones get 413\n"
          "  --api-keys FILE        lines 'sha256hex role name', role read|submit|admin; writes need a key\n"
@@ -248,9 +249,11 @@ ServerOptions parse_options(int argc, const char* const* argv, FieldErrors& erro
     if (o.workers == 0) o.workers = 64;
     if (o.threads_per_job == 0) o.threads_per_job = 1;
   }
-  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  if (o.workers == 0) o.workers = std::max(1, cores / 4);
-  if (o.threads_per_job == 0) o.threads_per_job = std::max(1, cores / o.workers);
+  o.cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  // One worker per core; threads_per_job stays 0 (adaptive) unless given: a lone job gets every
+  // core, a full queue one core per job — two quick jobs at once gave 1.89x the throughput of
+  // one on two cores, while a quick job gains nothing from a second thread (docs/performance.md).
+  if (o.workers == 0) o.workers = o.cores;
   return o;
 }
 

@@ -14,7 +14,8 @@ struct ServerOptions {
   std::string host = "127.0.0.1";
   unsigned short port = 8080;      // 0: any free port (printed on start)
   int workers = 0;                 // 0: fit the machine
-  int threads_per_job = 0;         // 0: fit the machine
+  int threads_per_job = 0;         // 0: adaptive (local executor: the cores shared by the jobs in demand)
+  int cores = 1;                   // the machine's, filled in by parse
   int http_threads = 4;
   std::string sim_path;            // empty: next to scree-server, else the build's default
   std::size_t max_body_bytes = 4u << 20;

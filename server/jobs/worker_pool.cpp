@@ -1,5 +1,6 @@
 #include "jobs/worker_pool.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "store/job_store.hpp"
@@ -105,16 +106,28 @@ void WorkerPool::loop() {
   }
 }
 
+int WorkerPool::adaptive_threads(int cores, int workers, std::size_t running, std::int64_t queued) {
+  // Jobs that will share the cores while this one runs, as far as is known now. Threads stay
+  // fixed for a run, so a job that started alone keeps its cores when others arrive (the cores
+  // are briefly oversubscribed; OpenMP waits passively, local_process_executor.cpp).
+  const std::int64_t demand = std::min<std::int64_t>(
+      std::max(workers, 1), static_cast<std::int64_t>(running) + 1 + std::max<std::int64_t>(queued, 0));
+  return std::max(1, cores / static_cast<int>(demand));
+}
+
 void WorkerPool::run_one(const ClaimedJob& job) {
   const std::int64_t id = job.id;
   auto signal = std::make_shared<StopSignal>();
+  int threads = options_.threads_per_job;
   {
     std::lock_guard lock(mutex_);
+    if (threads <= 0) threads = adaptive_threads(options_.cores, options_.workers, running_.size(), job.queued_after);
     if (job.cancel_requested) signal->request(StopSignal::Reason::cancel);
     if (stopping_) signal->request(StopSignal::Reason::shutdown);
     running_[id] = signal;
   }
-  log_.info("job " + std::to_string(id) + " started");
+  log_.info("job " + std::to_string(id) + " started (" + std::to_string(threads) + " thread" +
+            (threads == 1 ? "" : "s") + ")");
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   auto last_write = started - std::chrono::hours(1);
@@ -130,7 +143,7 @@ void WorkerPool::run_one(const ClaimedJob& job) {
       log_.info("job " + std::to_string(id) + ": progress not stored: " + e.what());
     }
   };
-  ExecutionRequest request{id, job.spec, options_.threads_per_job, job.slurm_job_id.value_or(""), {}};
+  ExecutionRequest request{id, job.spec, threads, job.slurm_job_id.value_or(""), {}};
   // A cluster job's id must reach the database, or a restart would submit the job again.
   request.on_external_id = [&](const std::string& external_id) {
     for (int attempt = 0; attempt < 5; ++attempt) {

@@ -21,7 +21,11 @@ namespace scree::server {
 
 struct WorkerPoolOptions {
   int workers = 1;
+  // OpenMP threads of each run; 0: chosen when the job starts, the machine's cores shared by
+  // the jobs in demand (running, this one, and queued ones, at most `workers`): a lone job gets
+  // every core, a full queue one core per job (adaptive_threads in worker_pool.cpp).
   int threads_per_job = 1;
+  int cores = 1;  // for threads_per_job = 0
   double progress_interval_s = 1.0;  // s between progress writes to the database
   double idle_poll_s = 1.0;          // s between queue checks when nothing notifies
 };
@@ -42,6 +46,8 @@ class WorkerPool {
   bool cancel(std::int64_t job_id);
   int busy() const;
   int workers() const { return options_.workers; }
+  // OpenMP threads for a job started now with `running` others at work and `queued` waiting.
+  static int adaptive_threads(int cores, int workers, std::size_t running, std::int64_t queued);
 
  private:
   void loop();

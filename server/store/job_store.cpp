@@ -122,6 +122,8 @@ std::optional<ClaimedJob> claim_next_job(Db& db, const std::string& now) {
   if (!s.step()) return std::nullopt;
   ClaimedJob c{s.int64(0), s.text(1), s.opt_text(2), s.int64(3) != 0};
   s.run();
+  Statement q = db.prepare("SELECT count(*) FROM jobs WHERE status = 'queued'");
+  if (q.step()) c.queued_after = q.int64(0);
   return c;
 }
 

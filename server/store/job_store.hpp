@@ -87,6 +87,7 @@ struct ClaimedJob {
   std::string spec;
   std::optional<std::string> slurm_job_id;  // a Slurm job submitted by an earlier attempt
   bool cancel_requested = false;            // cancelled while queued with its Slurm job running
+  std::int64_t queued_after = 0;            // jobs still queued once this one was claimed
 };
 // Marks the oldest queued job running and returns it; jobs that already have a Slurm job (put
 // back in the queue by a restart) come first, so that they are re-attached without delay.

@@ -8,11 +8,13 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
 
 #include "jobs/process_runner.hpp"
 #include "jobs/slurm_batch_script.hpp"
 #include "jobs/slurm_cli.hpp"
 #include "jobs/slurm_outcome.hpp"
+#include "jobs/worker_pool.hpp"
 #include "options.hpp"
 
 namespace scree::server {
@@ -196,6 +198,30 @@ TEST(SlurmOptions, ParsedWithSlurmDefaults) {
   EXPECT_DOUBLE_EQ(o.slurm.poll_interval_s, 0.5);
   EXPECT_EQ(o.workers, 64);
   EXPECT_EQ(o.threads_per_job, 1);
+}
+
+TEST(ServerOptions, LocalDefaultsAreOneWorkerPerCoreWithThreadsChosenPerJob) {
+  FieldErrors errors;
+  const ServerOptions o = parse({}, errors);
+  EXPECT_TRUE(errors.empty()) << format_field_errors(errors);
+  EXPECT_EQ(o.cores, std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  EXPECT_EQ(o.workers, o.cores);
+  EXPECT_EQ(o.threads_per_job, 0);  // adaptive
+  const ServerOptions fixed = parse({"--workers", "3", "--threads-per-job", "2"}, errors);
+  EXPECT_EQ(fixed.workers, 3);
+  EXPECT_EQ(fixed.threads_per_job, 2);
+}
+
+// The cores are shared by the jobs in demand: running ones, the one starting, queued ones, at
+// most `workers` of them; never less than one thread.
+TEST(WorkerPool, AdaptiveThreadsShareTheCoresAmongTheJobsInDemand) {
+  EXPECT_EQ(WorkerPool::adaptive_threads(8, 8, 0, 0), 8);   // a lone job: every core
+  EXPECT_EQ(WorkerPool::adaptive_threads(8, 8, 0, 1), 4);   // one more waiting
+  EXPECT_EQ(WorkerPool::adaptive_threads(8, 8, 3, 20), 1);  // a full queue: one core per job
+  EXPECT_EQ(WorkerPool::adaptive_threads(8, 2, 0, 20), 4);  // two workers: half the cores each
+  EXPECT_EQ(WorkerPool::adaptive_threads(2, 2, 1, 0), 1);   // the second of two jobs on two cores
+  EXPECT_EQ(WorkerPool::adaptive_threads(2, 2, 5, 0), 1);   // never below one
+  EXPECT_EQ(WorkerPool::adaptive_threads(6, 4, 0, 1), 3);
 }
 
 TEST(SlurmOptions, BadValuesPointAtTheirFlag) {

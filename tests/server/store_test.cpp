@@ -50,6 +50,7 @@ TEST(Store, JobLifeCycleAndRecovery) {
   const auto claimed = s.write([](Db& db) { return claim_next_job(db, "2024-01-01T00:00:02.000Z"); });
   ASSERT_TRUE(claimed);
   EXPECT_EQ(claimed->id, a.id);  // oldest first
+  EXPECT_EQ(claimed->queued_after, 1);  // b still waits (the worker pool sizes threads by it)
   // A crash now: recovery puts the running job back in the queue.
   EXPECT_EQ(s.write([](Db& db) { return requeue_running(db, "2024-01-01T00:00:03.000Z"); }), 1);
   auto counts = s.read([](Db& db) { return count_by_status(db); });
