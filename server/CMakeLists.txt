@@ -99,7 +99,6 @@ add_library(scree_server_lib STATIC
   api/calibration_json.cpp
   api/calibrations_api.cpp
   calibrations/calibration_request.cpp
-  calibrations/result_curves.cpp
   calibrations/job_batch.cpp
   calibrations/calibration_runner.cpp
   api/system_api.cpp

@@ -1,5 +1,7 @@
 #include "calibrate/observables_vector.hpp"
 
+#include <optional>
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -60,21 +62,23 @@ double curve_quantile_m(const std::vector<double>& grid_x_m, const std::vector<d
 Eigen::VectorXd observe(const ObservableLayout& layout, const DepositCurves& deposit) {
   Eigen::VectorXd y(static_cast<Eigen::Index>(layout.size()));
   Eigen::Index i = 0;
-  auto on_grid = [&](const std::string& name) {
+  const double beyond_m = layout.grid_x_m.back();
+  // A curve the deposit lacks has no mass on the channel (it all left): censored beyond the grid.
+  auto on_grid = [&](const std::string& name) -> std::optional<std::vector<double>> {
     const auto it = deposit.cumulative_percent.find(name);
-    if (it == deposit.cumulative_percent.end()) throw std::invalid_argument("deposit has no curve '" + name + "'");
+    if (it == deposit.cumulative_percent.end() || deposit.x_m.size() < 2) return std::nullopt;
     return resample(deposit.x_m, it->second, layout.grid_x_m);
   };
   for (const std::string& c : layout.curves) {
-    const std::vector<double> curve = on_grid(c);
-    for (double p : layout.probabilities) y[i++] = curve_quantile_m(layout.grid_x_m, curve, p);
+    const std::optional<std::vector<double>> curve = on_grid(c);
+    for (double p : layout.probabilities) y[i++] = curve ? curve_quantile_m(layout.grid_x_m, *curve, p) : beyond_m;
   }
-  if (!deposit.runout_m) throw std::invalid_argument("deposit has no runout");
-  y[i++] = *deposit.runout_m;
+  y[i++] = deposit.runout_m.value_or(beyond_m);
   if (!layout.coarse_species.empty()) {
-    const double x95 = curve_quantile_m(layout.grid_x_m, on_grid("all"), 0.95);
-    const std::vector<double> coarse = on_grid(layout.coarse_species);
-    y[i++] = 100.0 - resample(layout.grid_x_m, coarse, {x95})[0];
+    const std::optional<std::vector<double>> all = on_grid("all");
+    const std::optional<std::vector<double>> coarse = on_grid(layout.coarse_species);
+    const double x95 = all ? curve_quantile_m(layout.grid_x_m, *all, 0.95) : beyond_m;
+    y[i++] = coarse ? 100.0 - resample(layout.grid_x_m, *coarse, {x95})[0] : 100.0;
   }
   return y;
 }

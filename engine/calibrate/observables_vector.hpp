@@ -38,8 +38,10 @@ std::vector<double> resample(const std::vector<double>& x_m, const std::vector<d
 // taken as 0 %. Beyond the last value it returns the last edge.
 double curve_quantile_m(const std::vector<double>& grid_x_m, const std::vector<double>& percent, double p);
 
-// The observable vector of one deposit (simulated or measured) in the layout. A curve missing
-// from `deposit` is an error (std::invalid_argument); runout_m must be set.
+// The observable vector of one deposit (simulated or measured) in the layout. Censored values: a
+// curve the deposit lacks (no mass left on the channel) gives its quantiles at the grid's last
+// edge, as does a quantile its curve does not reach there (mass that left the channel); a missing
+// runout is the last edge; a missing coarse curve puts all its mass beyond x95 (100 %).
 Eigen::VectorXd observe(const ObservableLayout& layout, const DepositCurves& deposit);
 
 }  // namespace scree::calibrate

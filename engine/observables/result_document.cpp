@@ -77,11 +77,15 @@ json stations_json(const std::vector<StationSeries>& stations) {
   return array;
 }
 
-json stats_json(const RunStats& stats) {
+json stats_json(const RunStats& stats, const std::vector<std::string>& species_names) {
+  json lost_by_species = json::object();
+  for (std::size_t k = 0; k < stats.lost_mass_by_species_kg.size() && k < species_names.size(); ++k)
+    lost_by_species[species_names[k]] = stats.lost_mass_by_species_kg[k];
   return {{"particles_moving", stats.particles_moving},
           {"particles_fixed", stats.particles_fixed},
           {"particles_lost", stats.particles_lost},
           {"lost_mass_kg", stats.lost_mass_kg},
+          {"lost_mass_by_species_kg", lost_by_species},
           {"steps", stats.steps},
           {"time_step_s", stats.time_step_s},
           {"wall_s", stats.wall_s},
@@ -119,7 +123,7 @@ json to_json(const ResultDocument& document) {
           {"segregation", segregation_json(document.segregation)},
           {"series", series_json(document.series)},
           {"stations", stations_json(document.series.stations)},
-          {"stats", stats_json(document.stats)},
+          {"stats", stats_json(document.stats, document.species_names)},
           {"spec", document.spec}};
 }
 

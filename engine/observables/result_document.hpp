@@ -25,6 +25,7 @@ struct RunStats {
   std::size_t particles_fixed = 0;   // base spheres
   std::size_t particles_lost = 0;    // grains removed (left the flume)
   double lost_mass_kg = 0.0;         // their mass (kg)
+  std::vector<double> lost_mass_by_species_kg;  // the same per species id (kg)
   std::uint64_t steps = 0;
   double time_step_s = 0.0;           // (s)
   double wall_s = 0.0;                // wall-clock time of the run (s)

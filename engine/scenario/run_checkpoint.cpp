@@ -89,6 +89,7 @@ void write_progress(ArchiveWriter& out, const FlowProgress& p) {
   out.value<std::uint8_t>(p.settle_at_rest);
   out.value(p.lost_grains);
   out.value(p.lost_mass_kg);
+  out.vector(p.lost_mass_by_species_kg);
   out.string(p.tank_source);
   write_series(out, p.series);
 }
@@ -105,6 +106,7 @@ FlowProgress read_progress(ArchiveReader& in) {
   p.settle_at_rest = in.value<std::uint8_t>() != 0;
   p.lost_grains = in.value<std::uint64_t>();
   p.lost_mass_kg = in.value<double>();
+  p.lost_mass_by_species_kg = in.vector<double>(1 << 16);
   p.tank_source = in.string(64);
   p.series = read_series(in);
   return p;

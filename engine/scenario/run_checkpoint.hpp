@@ -35,6 +35,7 @@ struct FlowProgress {
   bool settle_at_rest = false;
   std::uint64_t lost_grains = 0;
   double lost_mass_kg = 0.0;
+  std::vector<double> lost_mass_by_species_kg;  // per species id
   std::string tank_source = "settled";
   Series series;                        // rows recorded so far
 };

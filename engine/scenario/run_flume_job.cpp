@@ -248,6 +248,9 @@ class FlumeRun {
         lost_flags_[i] = 1;
         ++count;
         progress_.lost_mass_kg += p.mass_kg()[i];
+        const std::size_t s = p.species()[i];
+        if (progress_.lost_mass_by_species_kg.size() <= s) progress_.lost_mass_by_species_kg.resize(s + 1, 0.0);
+        progress_.lost_mass_by_species_kg[s] += p.mass_kg()[i];
       }
     }
     if (count > 0) {
@@ -292,6 +295,8 @@ class FlumeRun {
     st.particles_fixed = sim.particles().fixed_count();
     st.particles_lost = progress_.lost_grains;
     st.lost_mass_kg = progress_.lost_mass_kg;
+    st.lost_mass_by_species_kg = progress_.lost_mass_by_species_kg;
+    st.lost_mass_by_species_kg.resize(scenario_.species_names.size(), 0.0);
     st.steps = sim.steps_taken();
     st.time_step_s = sim.time_step_s();
     st.wall_s = elapsed_s(wall_start_);

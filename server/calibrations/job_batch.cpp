@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <map>
 
-#include "calibrations/result_curves.hpp"
+#include "calibrate/result_curves.hpp"
 #include "spec/job_cost_estimate.hpp"
 #include "spec/job_spec_json.hpp"
 #include "store/job_store.hpp"
@@ -145,7 +145,7 @@ std::vector<calibrate::DepositCurves> JobBatchSimulator::run(const std::vector<J
       const auto text = find_result(db, id);
       if (!text) throw std::runtime_error("simulation job " + std::to_string(id) + " succeeded without a result");
       try {
-        curves[id] = deposit_curves_from_result(nlohmann::json::parse(*text));
+        curves[id] = calibrate::deposit_curves_from_result(nlohmann::json::parse(*text));
       } catch (const std::exception& e) {
         throw std::runtime_error("simulation job " + std::to_string(id) + ": " + e.what());
       }
