@@ -19,6 +19,7 @@ add_library(scree_spec
   json_fields.cpp
   species_json.cpp
   flume_json.cpp
+  repose_json.cpp
   job_spec_parse.cpp
   model_preset.cpp
   job_spec_to_json.cpp

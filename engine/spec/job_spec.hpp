@@ -152,9 +152,38 @@ struct AirSpec {
   bool operator==(const AirSpec&) const = default;
 };
 
+// How the heap's angle is fitted to its surface (repose/heap_angle.hpp, docs/repose.md).
+struct ReposeFitSpec {
+  std::uint64_t sectors = 8;          // azimuthal sectors, each fitted on its own; in [2, 64]
+  double bin_width_m = 0.0;           // radial bin width; 0: the number-mean grain diameter
+  double flank_low_fraction = 0.15;   // the flank ends (toe) where the surface drops below this x heap height
+  double flank_high_fraction = 0.85;  // ... and starts (crest) where it drops below this x heap height
+
+  bool operator==(const ReposeFitSpec&) const = default;
+};
+
+// The angle-of-repose test (scenario "repose"): the grains fill a cylinder standing on a rough
+// circular plate, settle, and the cylinder is lifted; grains that leave the plate are removed.
+// Sizes of 0 are derived (repose/repose_sizes.hpp): the cylinder is 10 x the largest grain
+// diameter wide and as tall as the loose fill needs, the plate 3 x the cylinder.
+struct ReposeSpec {
+  double cylinder_diameter_m = 0.0;   // between opposite faces of the polygonal cylinder; 0: automatic
+  double cylinder_height_m = 0.0;     // 0: automatic (above the loose fill)
+  std::uint64_t cylinder_sides = 24;  // faces of the polygonal prism; in [8, 128]
+  double lift_speed_m_s = 0.1;        // upward speed of the cylinder; 0: removed at once (collapse)
+  double plate_diameter_m = 0.0;      // grains beyond it have fallen off; 0: 3 x cylinder diameter
+  BaseSpec base;                      // the plate's surface: fixed spheres or flat
+  ReposeFitSpec fit;
+
+  bool operator==(const ReposeSpec&) const = default;
+};
+
 struct JobSpec {
   std::string name = "job";
   std::vector<std::string> tags;
+  // "flume" (default): the debris-flow flume; "repose": the angle-of-repose test (ReposeSpec).
+  // Each scenario has its own section (flume and observables, or repose); the others' are errors.
+  std::string scenario = "flume";
   FlumeSpec flume;
   MaterialSpec material;
   std::vector<SpeciesSpec> species;
@@ -162,6 +191,7 @@ struct JobSpec {
   RunSpec run;
   ObservablesSpec observables;
   AirSpec air;
+  ReposeSpec repose;  // scenario "repose" only
 
   bool operator==(const JobSpec&) const = default;
 };

@@ -7,6 +7,7 @@
 #include "spec/job_spec_sections.hpp"
 #include "spec/json_fields.hpp"
 #include "spec/model_preset.hpp"
+#include "spec/repose_json.hpp"
 
 namespace scree {
 namespace spec_json {
@@ -141,6 +142,7 @@ ParseResult parse_job_spec(const nlohmann::json& doc) {
   parse_run(r.child("run"), spec.run, errors);
   parse_observables(r.child("observables"), spec.observables, errors);
   parse_air(r.child("air"), spec.air, errors);
+  parse_scenario(r, spec, errors);
   r.finish();
   if (errors.empty()) apply_model_preset(doc, spec, errors);
 

@@ -1,6 +1,7 @@
 // to_json: the full job document, every default written out, in the layout of
 // schemas/job.schema.json. A species' material appears only when it overrides the job's.
 #include "spec/job_spec_json.hpp"
+#include "spec/repose_json.hpp"
 
 namespace scree {
 namespace {
@@ -75,26 +76,28 @@ json run_json(const RunSpec& r) {
 nlohmann::json to_json(const JobSpec& spec) {
   json species = json::array();
   for (const auto& s : spec.species) species.push_back(species_json(s));
-  return {{"name", spec.name},
-          {"tags", spec.tags},
-          {"species", std::move(species)},
-          {"material", material_json(spec.material)},
-          {"contact",
-           {{"preset", spec.contact.preset},
-            {"rolling_model", spec.contact.rolling_model},
-            {"damping", spec.contact.damping},
-            {"tangential_coulomb", spec.contact.tangential_coulomb},
-            {"history_projection", spec.contact.history_projection},
-            {"flow_flow", interaction_json(spec.contact.flow_flow)},
-            {"flow_base", interaction_json(spec.contact.flow_base)},
-            {"flow_wall", interaction_json(spec.contact.flow_wall)}}},
-          {"flume", flume_json(spec.flume)},
-          {"run", run_json(spec.run)},
-          {"observables",
-           {{"deposit_bin_width_m", spec.observables.deposit_bin_width_m},
-            {"segregation_bin_width_m", spec.observables.segregation_bin_width_m},
-            {"stations_x_m", spec.observables.stations_x_m}}},
-          {"air", {{"density_kg_m3", spec.air.density_kg_m3}, {"drag_coefficient", spec.air.drag_coefficient}}}};
+  json doc = {{"name", spec.name},
+              {"tags", spec.tags},
+              {"species", std::move(species)},
+              {"material", material_json(spec.material)},
+              {"contact",
+               {{"preset", spec.contact.preset},
+                {"rolling_model", spec.contact.rolling_model},
+                {"damping", spec.contact.damping},
+                {"tangential_coulomb", spec.contact.tangential_coulomb},
+                {"history_projection", spec.contact.history_projection},
+                {"flow_flow", interaction_json(spec.contact.flow_flow)},
+                {"flow_base", interaction_json(spec.contact.flow_base)},
+                {"flow_wall", interaction_json(spec.contact.flow_wall)}}},
+              {"flume", flume_json(spec.flume)},
+              {"run", run_json(spec.run)},
+              {"observables",
+               {{"deposit_bin_width_m", spec.observables.deposit_bin_width_m},
+                {"segregation_bin_width_m", spec.observables.segregation_bin_width_m},
+                {"stations_x_m", spec.observables.stations_x_m}}},
+              {"air", {{"density_kg_m3", spec.air.density_kg_m3}, {"drag_coefficient", spec.air.drag_coefficient}}}};
+  spec_json::write_scenario_json(spec, doc);
+  return doc;
 }
 
 }  // namespace scree

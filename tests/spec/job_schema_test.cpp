@@ -93,8 +93,10 @@ TEST(JobSchema, FieldsMatchToJsonBothWays) {
     if (f.pattern.empty() || (f.is_item && f.node.value("type", "") != "object")) continue;
     from_schema.insert(f.pattern);
   }
+  // The flume's sections and the repose section never share a document: both full specs together.
   std::set<std::string> from_cpp;
   document_paths(to_json(test::full_spec()), "", from_cpp);
+  document_paths(to_json(test::full_repose_spec()), "", from_cpp);
   for (const auto& p : from_schema) EXPECT_TRUE(from_cpp.count(p)) << p << " is in the schema but not in to_json";
   for (const auto& p : from_cpp) EXPECT_TRUE(from_schema.count(p)) << p << " is in to_json but not in the schema";
   EXPECT_GE(from_schema.size(), 50u);
@@ -104,6 +106,9 @@ TEST(JobSchema, DefaultsAreThoseOfTheStructs) {
   const ParseResult minimal = parse_job_spec(test::minimal_doc());
   ASSERT_TRUE(minimal.spec.has_value());
   const json doc = to_json(*minimal.spec);
+  const ParseResult minimal_repose = parse_job_spec(test::minimal_repose_doc());
+  ASSERT_TRUE(minimal_repose.spec.has_value()) << format_field_errors(minimal_repose.errors);
+  const json repose_doc = to_json(*minimal_repose.spec);
   // The default segments have their own angles; a segment's own defaults show on a bare segment.
   json bare_segment = test::minimal_doc();
   bare_segment["flume"]["segments"] = json::parse(R"([{"length_m": 3.0}])");
@@ -118,7 +123,9 @@ TEST(JobSchema, DefaultsAreThoseOfTheStructs) {
   for (const auto& f : schema_fields()) {
     if (f.is_item || f.pattern.empty()) continue;
     if (f.node.contains("default")) {
-      const json& d = f.pattern.rfind("/flume/segments/*/", 0) == 0 ? segment_doc : doc;
+      const json& d = f.pattern.rfind("/flume/segments/*/", 0) == 0 ? segment_doc
+                      : f.pattern.rfind("/repose", 0) == 0             ? repose_doc
+                                                                       : doc;
       ASSERT_TRUE(d.contains(json::json_pointer(f.pointer))) << f.pattern;
       EXPECT_EQ(d.at(json::json_pointer(f.pointer)), f.node["default"]) << f.pattern;
       ++compared;
@@ -130,18 +137,25 @@ TEST(JobSchema, DefaultsAreThoseOfTheStructs) {
     EXPECT_TRUE(is_required || f.node.value("type", "") == "object" || no_fixed_default.count(f.pattern))
         << f.pattern << " is optional but has no default";
   }
-  EXPECT_GE(compared, 35);
+  EXPECT_GE(compared, 45);
 }
 
 // A value of the wrong JSON type for a schema "type".
 json wrong_type(const std::string& type) { return type == "number" || type == "integer" ? json("x") : json(1); }
 
+// The valid full document that holds a field: the repose spec for the repose section, else the flume's.
+json valid_doc_for(const std::string& pointer) {
+  return to_json(pointer.rfind("/repose", 0) == 0 ? test::full_repose_spec() : test::full_spec());
+}
+
 TEST(JobSchema, EveryConstraintIsEnforcedAtItsPointer) {
-  const json valid = to_json(test::full_spec());
-  ASSERT_TRUE(parse_job_spec(valid).spec.has_value()) << format_field_errors(parse_job_spec(valid).errors);
+  for (const JobSpec& spec : {test::full_spec(), test::full_repose_spec()}) {
+    const ParseResult parsed = parse_job_spec(to_json(spec));
+    ASSERT_TRUE(parsed.spec.has_value()) << format_field_errors(parsed.errors);
+  }
   int checked = 0;
   auto expect_rejected = [&](const std::string& pointer, const json& value, const std::string& what) {
-    json doc = valid;
+    json doc = valid_doc_for(pointer);
     if (pointer.empty()) {
       doc = value;
     } else {
@@ -162,29 +176,28 @@ TEST(JobSchema, EveryConstraintIsEnforcedAtItsPointer) {
     if (n.value("minLength", 0) == 1) expect_rejected(f.pointer, "", "minLength");
     if (n.value("minItems", 0) == 1) expect_rejected(f.pointer, json::array(), "minItems");
     if (n.value("additionalProperties", true) == false) {
-      json doc = valid;
+      json doc = valid_doc_for(f.pointer);
       doc[json::json_pointer(f.pointer + "/not_a_field")] = 1;
       EXPECT_TRUE(rejected_at(doc, f.pointer + "/not_a_field")) << "unknown key in " << f.pattern;
       ++checked;
     }
     for (const auto& key : n.value("required", json::array())) {
-      json doc = valid;
+      json doc = valid_doc_for(f.pointer);
       doc.at(json::json_pointer(f.pointer)).erase(key.get<std::string>());
       EXPECT_TRUE(rejected_at(doc, f.pointer + "/" + key.get<std::string>())) << "required " << key;
       ++checked;
     }
   }
-  EXPECT_GE(checked, 100);
+  EXPECT_GE(checked, 130);
 }
 
 // The other side of each constraint: the values the schema allows at its edges (inclusive
 // bounds, every enum option) are not blamed on the field (cross-field rules may still object
 // elsewhere, e.g. a class fraction of 0 breaks the fraction sum).
 TEST(JobSchema, EdgeValuesTheSchemaAllowsAreAccepted) {
-  const json valid = to_json(test::full_spec());
   int checked = 0;
   auto expect_not_blamed = [&](const std::string& pointer, const json& value, const std::string& what) {
-    json doc = valid;
+    json doc = valid_doc_for(pointer);
     doc[json::json_pointer(pointer)] = value;
     const ParseResult result = parse_job_spec(doc);
     EXPECT_FALSE(test::has_error_at(result.errors, pointer))
@@ -197,7 +210,26 @@ TEST(JobSchema, EdgeValuesTheSchemaAllowsAreAccepted) {
     if (n.contains("maximum")) expect_not_blamed(f.pointer, n["maximum"], "maximum");
     for (const auto& option : n.value("enum", json::array())) expect_not_blamed(f.pointer, option, "enum");
   }
-  EXPECT_GE(checked, 25);
+  EXPECT_GE(checked, 35);
+}
+
+// The schema states which sections belong to which scenario (if/then/else at its root); the
+// parser rejects the same documents at the section's pointer.
+TEST(JobSchema, EachScenarioRejectsTheOthersSections) {
+  const json root = schema();
+  EXPECT_EQ(root["if"]["properties"]["scenario"]["const"], "repose");
+  EXPECT_EQ(root["then"]["properties"]["flume"], false);
+  EXPECT_EQ(root["then"]["properties"]["observables"], false);
+  EXPECT_EQ(root["else"]["properties"]["repose"], false);
+  json repose_with_flume = to_json(test::full_repose_spec());
+  repose_with_flume["flume"] = json::object();
+  EXPECT_TRUE(rejected_at(repose_with_flume, "/flume"));
+  json repose_with_observables = to_json(test::full_repose_spec());
+  repose_with_observables["observables"] = json::object();
+  EXPECT_TRUE(rejected_at(repose_with_observables, "/observables"));
+  json flume_with_repose = to_json(test::full_spec());
+  flume_with_repose["repose"] = json::object();
+  EXPECT_TRUE(rejected_at(flume_with_repose, "/repose"));
 }
 
 }  // namespace

@@ -57,6 +57,37 @@ inline JobSpec full_spec() {
   return spec;
 }
 
+// The smallest valid angle-of-repose document: one uniform species, everything else default.
+inline nlohmann::json minimal_repose_doc() {
+  return nlohmann::json::parse(R"({
+    "scenario": "repose",
+    "species": [{"name": "small", "mass_kg": 10, "diameter_min_m": 0.01, "diameter_max_m": 0.02}]
+  })");
+}
+
+// A repose spec with non-default values in every field of its section, so the repose paths of the
+// schema appear in to_json (the flume's sections are then absent).
+inline JobSpec full_repose_spec() {
+  const JobSpec flume = full_spec();
+  JobSpec spec;
+  spec.name = "repose-large";
+  spec.tags = flume.tags;
+  spec.scenario = "repose";
+  spec.material = flume.material;
+  spec.species = flume.species;
+  spec.contact = flume.contact;
+  spec.run = flume.run;
+  spec.air = flume.air;
+  spec.repose.cylinder_diameter_m = 0.5;
+  spec.repose.cylinder_height_m = 0.6;
+  spec.repose.cylinder_sides = 32;
+  spec.repose.lift_speed_m_s = 0.05;
+  spec.repose.plate_diameter_m = 1.6;
+  spec.repose.base = {"flat", 0.02};
+  spec.repose.fit = {12, 0.05, 0.2, 0.8};
+  return spec;
+}
+
 inline bool has_error_at(const FieldErrors& errors, const std::string& pointer) {
   return std::any_of(errors.begin(), errors.end(), [&](const FieldError& e) { return e.pointer == pointer; });
 }
