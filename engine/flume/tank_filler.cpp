@@ -67,6 +67,9 @@ class ColumnGrid {
   std::vector<std::vector<Entry>> columns_;
 };
 
+// Draws of a trial position before a footprint that rejects them all gives the trial up.
+constexpr int kFootprintRedraws = 1000;
+
 std::size_t uniform_index(Rng& rng, std::size_t n) {
   return std::min(n - 1, static_cast<std::size_t>(rng.uniform01() * static_cast<double>(n)));
 }
@@ -81,12 +84,19 @@ void report(FieldErrors found, FieldErrors* errors) {
 std::vector<Vec3> place_grains(const std::vector<GeneratedGrain>& grains, const TankRegion& tank,
                                const FlumeProfile& profile, Rng& rng, FieldErrors* errors,
                                const TankFillSettings& settings) {
+  if (std::abs(profile.to_channel(tank.origin_m).height_m) > 1e-9 * (1.0 + tank.length_m)) {
+    report({{"/flume/tank", "tank region does not lie on the flume's bed"}}, errors);
+    return {};
+  }
+  return place_grains_in_region(grains, tank, rng, errors, settings);
+}
+
+std::vector<Vec3> place_grains_in_region(const std::vector<GeneratedGrain>& grains, const TankRegion& tank, Rng& rng,
+                                         FieldErrors* errors, const TankFillSettings& settings) {
   const TankFrame frame(tank);
   FieldErrors found;
   if (!(tank.length_m > 0.0) || !(tank.width_m > 0.0) || !(frame.normal_z > 0.0) || !(frame.u_length_m > 0.0))
     found.push_back({"/flume/tank", "tank region is degenerate (length, width, or a floor not facing up)"});
-  if (std::abs(profile.to_channel(tank.origin_m).height_m) > 1e-9 * (1.0 + tank.length_m))
-    found.push_back({"/flume/tank", "tank region does not lie on the flume's bed"});
   if (settings.trials_per_grain < 1 || settings.local_trials_per_grain < 0 || !(settings.gap_fraction >= 0.0) ||
       !(settings.local_step_fraction >= 0.0))
     found.push_back({"/flume/tank", "fill settings need trials >= 1, local trials >= 0, gap and step >= 0"});
@@ -142,9 +152,16 @@ std::vector<Vec3> place_grains(const std::vector<GeneratedGrain>& grains, const 
       }
       return z;
     };
+    auto allowed = [&](double u, double c) { return !settings.footprint || settings.footprint(u, c, wall_gap_m); };
     double best_z = std::numeric_limits<double>::infinity(), best_u = 0.0, best_c = 0.0;
     for (int trial = 0; trial < settings.trials_per_grain; ++trial) {
-      const double u = rng.uniform(u_lo, u_hi), c = rng.uniform(c_lo, c_hi);
+      // Without a footprint this is one draw per trial, as it always was (the same fill bits).
+      double u = rng.uniform(u_lo, u_hi), c = rng.uniform(c_lo, c_hi);
+      for (int redraw = 0; redraw < kFootprintRedraws && !allowed(u, c); ++redraw) {
+        u = rng.uniform(u_lo, u_hi);
+        c = rng.uniform(c_lo, c_hi);
+      }
+      if (!allowed(u, c)) continue;
       const double z = landing_z(u, c);
       if (z < best_z) {
         best_z = z;
@@ -157,12 +174,19 @@ std::vector<Vec3> place_grains(const std::vector<GeneratedGrain>& grains, const 
       const double step_m = settings.local_step_fraction * r;
       const double u = std::clamp(best_u + rng.uniform(-step_m, step_m), u_lo, u_hi);
       const double c = std::clamp(best_c + rng.uniform(-step_m, step_m), c_lo, c_hi);
+      if (!allowed(u, c)) continue;
       const double z = landing_z(u, c);
       if (z < best_z) {
         best_z = z;
         best_u = u;
         best_c = c;
       }
+    }
+    if (!std::isfinite(best_z)) {
+      report({{"/species/" + std::to_string(grains[i].species) + "/diameter_max_m",
+               "grain of diameter " + std::to_string(2.0 * r) + " m found no place inside the fill's footprint"}},
+             errors);
+      return {};
     }
     u_m[i] = best_u;
     c_m[i] = best_c;

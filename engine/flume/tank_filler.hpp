@@ -15,6 +15,7 @@
 // bulk, about 0.5 m of column for the paper's 60 kg in its tank (~0.13 s for 11 600 grains). The
 // column may rise above the tank walls; settling under gravity compacts it. Every clearance is
 // gap_fraction of the radii, so no contact starts preloaded.
+#include <functional>
 #include <vector>
 
 #include "core/field_error.hpp"
@@ -31,6 +32,11 @@ struct TankFillSettings {
   int local_trials_per_grain = 16;   // then greedy tries within local_step_fraction x r of the best
   double local_step_fraction = 0.5;
   double gap_fraction = 0.01;  // clearance between grains (and to walls) as a fraction of the radii
+  // Where in the floor's rectangle a grain may be dropped: footprint(u, c, clearance) with u from
+  // the back wall along the floor, c across from the centre line and clearance = r (1 + gap), the
+  // distance the centre must keep from a side. Empty: the whole rectangle (the flume's tank); a
+  // cylinder standing on a plate passes its circle. Trial positions outside are drawn again.
+  std::function<bool(double u_m, double c_m, double clearance_m)> footprint;
 };
 
 // Centre positions (world frame), positions[i] for grains[i]. Grains are kept at least
@@ -41,6 +47,10 @@ struct TankFillSettings {
 std::vector<Vec3> place_grains(const std::vector<GeneratedGrain>& grains, const TankRegion& tank,
                                const FlumeProfile& profile, Rng& rng, FieldErrors* errors = nullptr,
                                const TankFillSettings& settings = {});
+
+// The same deposition into a region that need not lie on a flume's bed (e.g. a cylinder on a plate).
+std::vector<Vec3> place_grains_in_region(const std::vector<GeneratedGrain>& grains, const TankRegion& region, Rng& rng,
+                                         FieldErrors* errors = nullptr, const TankFillSettings& settings = {});
 
 // Height of the highest grain top above the tank floor, measured along the wall axis (as
 // TankRegion::height_m is): compare with tank.height_m to see if the fill rises above the walls.
