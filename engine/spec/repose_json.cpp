@@ -59,13 +59,17 @@ void check_repose_sizes(const JobSpec& spec, FieldErrors& errors) {
   const ReposeSpec& rp = spec.repose;
   const double d_max = repose::largest_grain_diameter_m(spec.species);
   const double cylinder = repose::cylinder_diameter_m(spec);
-  if (rp.cylinder_diameter_m > 0.0 && cylinder < 2.0 * d_max)
+  const bool cylinder_ok = !(rp.cylinder_diameter_m > 0.0 && cylinder < 2.0 * d_max);
+  if (!cylinder_ok)
     errors.push_back({"/repose/cylinder_diameter_m",
                       "must be >= 2 x the largest grain diameter (" + format_number(2.0 * d_max) +
                           " m), or 0 (automatic: 10 x); a heap needs many grains across"});
   if (rp.cylinder_height_m > 0.0 && rp.cylinder_height_m < d_max)
     errors.push_back({"/repose/cylinder_height_m", "must be >= the largest grain diameter (" + format_number(d_max) +
                                                        " m), or 0 (automatic: as tall as the loose fill)"});
+  // The plate and its spheres are compared with a cylinder that can hold the grains: one error,
+  // not a cascade, when it cannot.
+  if (!cylinder_ok) return;
   if (rp.plate_diameter_m > 0.0 && !(rp.plate_diameter_m > cylinder))
     errors.push_back({"/repose/plate_diameter_m", "must be > the cylinder diameter (" + format_number(cylinder) +
                                                       " m), or 0 (automatic: 3 x the cylinder)"});

@@ -1,0 +1,249 @@
+#include "repose/run_repose_job.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "observables/bulk_state.hpp"
+#include "observables/rest_detector.hpp"
+#include "repose/repose_sizes.hpp"
+#include "spec/job_spec_json.hpp"
+
+#ifndef SCREE_VERSION
+#define SCREE_VERSION "unknown"
+#endif
+
+namespace scree::repose {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Simulated time between rest, lift and progress checks (s), as the flume's run.
+constexpr double kCheckIntervalS = 0.02;
+// No grain of a heap a few decimetres high gets near this (free fall from 1 m: 4.4 m/s); faster
+// ones were shot out by an unstable contact.
+constexpr double kExplodingSpeedMS = 100.0;
+// The cylinder is removed once its bottom is this many largest grain diameters above the highest
+// grain: no grain can touch it any more.
+constexpr double kClearanceDiameters = 0.5;
+constexpr double kSettleShare = 0.1;  // of the progress bar
+
+double elapsed_s(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+// Speeds of the moving grains, and a check that the state is sane.
+class GrainSpeeds {
+ public:
+  void update(const Simulation& sim, const std::string& when) {
+    const ParticleStore& p = sim.particles();
+    const std::size_t n = p.moving_count();
+    speeds_.resize(n);
+    double fastest = 0.0;
+    bool finite = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      speeds_[i] = p.velocity_m_s()[i].norm();
+      finite = finite && p.position_m()[i].allFinite() && std::isfinite(speeds_[i]);
+      fastest = std::max(fastest, speeds_[i]);
+    }
+    if (!finite)
+      throw RunFailed("the simulation became non-finite (NaN or inf positions) " + when +
+                      "; the time step is probably too large for these contacts");
+    if (fastest > kExplodingSpeedMS)
+      throw RunFailed("grains exploded " + when + " (a grain reached " + std::to_string(fastest) +
+                      " m/s); the time step is probably too large for these contacts");
+  }
+  std::span<const double> view() const { return speeds_; }
+
+ private:
+  std::vector<double> speeds_;
+};
+
+double highest_grain_top_m(const Simulation& sim) {
+  const ParticleStore& p = sim.particles();
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.moving_count(); ++i) top = std::max(top, p.position_m()[i].z() + p.radius_m()[i]);
+  return top;
+}
+
+// Removes the grains whose centre has passed the plate's edge (they fall off); returns how many.
+std::size_t remove_fallen_grains(Simulation& sim, double plate_radius_m, double& lost_mass_kg) {
+  const ParticleStore& p = sim.particles();
+  std::vector<std::uint8_t> flags(p.moving_count(), 0);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < p.moving_count(); ++i) {
+    const Vec3& x = p.position_m()[i];
+    if (std::hypot(x.x(), x.y()) > plate_radius_m) {
+      flags[i] = 1;
+      ++count;
+      lost_mass_kg += p.mass_kg()[i];
+    }
+  }
+  if (count > 0) sim.remove_moving(flags);
+  return count;
+}
+
+class Progress {
+ public:
+  Progress(const ReposeRunOptions& options, Clock::time_point start) : options_(options), start_(start), last_(start) {}
+  void report(const Simulation& sim, const char* phase, double phase_time_s, double phase_end_s, double fraction,
+              std::uint64_t moving_steps) {
+    if (!options_.on_progress || elapsed_s(last_) < options_.progress_interval_wall_s) return;
+    last_ = Clock::now();
+    RunProgress p;
+    p.phase = phase;
+    p.time_s = phase_time_s;
+    p.end_time_s = phase_end_s;
+    p.fraction = std::clamp(fraction, 0.0, 1.0);
+    const double wall = elapsed_s(start_);
+    p.particle_steps_per_s = wall > 0 ? static_cast<double>(moving_steps) / wall : 0.0;
+    p.eta_s = p.fraction > 0.01 ? wall * (1.0 - p.fraction) / p.fraction : 0.0;
+    p.moving_particles = sim.particles().moving_count();
+    p.kinetic_energy_mean_j = sim.diagnostics().kinetic_energy_mean_j();
+    if (!options_.on_progress(p)) throw RunCancelled();
+  }
+
+ private:
+  const ReposeRunOptions& options_;
+  Clock::time_point start_, last_;
+};
+
+}  // namespace
+
+ReposeResult run_repose_job(const JobSpec& spec, const ReposeRunOptions& options) {
+  if (spec.scenario != "repose")
+    throw InvalidInput({{"/scenario", "must be \"repose\" for the angle-of-repose run (got \"" + spec.scenario + "\")"}});
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  const Clock::time_point wall_start = Clock::now();
+  Progress progress(options, wall_start);
+
+  ReposeScene scene = build_repose_scene(spec, options.parallel_min_items);
+  Simulation& sim = scene.simulation;
+  const ReposeGeometry& geometry = scene.geometry;
+  const std::size_t base_particles = sim.particles().fixed_count();
+  const double d_max = largest_grain_diameter_m(spec.species);
+  std::uint64_t moving_steps = 0;
+  auto advance = [&](double until_s) {
+    while (sim.time_s() < until_s - 1e-12) {
+      sim.step();
+      moving_steps += sim.particles().moving_count();
+    }
+  };
+  GrainSpeeds speeds;
+
+  // Settle in the cylinder.
+  bool settle_at_rest = false;
+  {
+    RestDetector rest(spec.run.settle_at_rest);
+    while (sim.time_s() < spec.run.settle_max_time_s) {
+      advance(sim.time_s() + kCheckIntervalS);
+      speeds.update(sim, "while settling in the cylinder");
+      const double t = sim.time_s();
+      progress.report(sim, "settling", t, spec.run.settle_max_time_s, kSettleShare * t / spec.run.settle_max_time_s,
+                      moving_steps);
+      if (rest.update(t, speeds.view())) {
+        settle_at_rest = true;
+        break;
+      }
+    }
+    sim.zero_velocities();
+  }
+  const double t0 = sim.time_s();
+
+  // Lift, then rest. The cylinder stands until its bottom clears the highest grain.
+  const double lift_speed = spec.repose.lift_speed_m_s;
+  bool cylinder_present = true;
+  double lift_time_s = 0.0;
+  auto remove_cylinder = [&]() {
+    for (const std::size_t w : geometry.cylinder_walls) sim.remove_wall(w);
+    cylinder_present = false;
+    lift_time_s = sim.time_s() - t0;
+  };
+  auto cylinder_bottom_m = [&]() { return lift_speed * (sim.time_s() - t0); };
+  if (lift_speed > 0.0) {
+    for (const std::size_t w : geometry.cylinder_walls) sim.set_wall_velocity(w, Vec3(0.0, 0.0, lift_speed));
+  } else {
+    remove_cylinder();
+  }
+  auto check_lift = [&]() {
+    if (cylinder_present && cylinder_bottom_m() > highest_grain_top_m(sim) + kClearanceDiameters * d_max)
+      remove_cylinder();
+  };
+
+  ReposeResult result;
+  ReposeSeries& series = result.series;
+  const double plate_radius_m = 0.5 * geometry.plate_diameter_m;
+  double lost_mass_kg = 0.0;
+  std::size_t lost = 0;
+  EndedBy ended_by = EndedBy::end_time;
+  RestDetector rest(spec.run.at_rest);
+  const double interval = spec.run.output_interval_s;
+  const double end = spec.run.end_time_s;
+  const auto frames = static_cast<std::size_t>(std::floor(end / interval + 1e-9));
+  for (std::size_t frame = 0; frame <= frames; ++frame) {
+    const double t_out = std::min(static_cast<double>(frame) * interval, end);
+    while (sim.time_s() - t0 < t_out - 1e-12) {
+      advance(std::min(t0 + t_out, sim.time_s() + kCheckIntervalS));
+      check_lift();
+      const double t = sim.time_s() - t0;
+      progress.report(sim, cylinder_present ? "lifting" : "spreading", t, end,
+                      kSettleShare + (1.0 - kSettleShare) * t / end, moving_steps);
+    }
+    lost += remove_fallen_grains(sim, plate_radius_m, lost_mass_kg);
+    speeds.update(sim, "at t = " + std::to_string(t_out) + " s");
+    const BulkState bulk = bulk_state(sim.diagnostics());
+    series.t_s.push_back(t_out);
+    series.kinetic_energy_mean_j.push_back(bulk.kinetic_energy_mean_j);
+    series.coordination_number.push_back(bulk.coordination_number);
+    series.coordination_number_all.push_back(bulk.coordination_number_all);
+    series.cylinder_bottom_m.push_back(cylinder_present ? std::optional<double>(cylinder_bottom_m()) : std::nullopt);
+    if (!cylinder_present && rest.update(t_out, speeds.view())) {
+      ended_by = EndedBy::at_rest;
+      break;
+    }
+    if (cylinder_present) rest.reset();
+  }
+
+  // The heap's angle, from the grains left on the plate.
+  const ParticleStore& p = sim.particles();
+  const std::size_t n = p.moving_count();
+  HeapFitSettings fit;
+  fit.sectors = static_cast<std::size_t>(spec.repose.fit.sectors);
+  fit.bin_width_m = spec.repose.fit.bin_width_m > 0.0 ? spec.repose.fit.bin_width_m : scene.mean_diameter_m;
+  fit.flank_low_fraction = spec.repose.fit.flank_low_fraction;
+  fit.flank_high_fraction = spec.repose.fit.flank_high_fraction;
+  fit.plate_surface_m = geometry.plate_surface_m;
+  fit.max_radius_m = plate_radius_m;
+  result.angle = fit_heap_angle(p.position_m().subspan(0, n), p.radius_m().subspan(0, n), fit);
+  result.mean_diameter_m = scene.mean_diameter_m;
+  result.geometry = geometry;
+  result.species_names = scene.species_names;
+
+  ReposeStats& st = result.stats;
+  st.grains = scene.grains;
+  st.grain_mass_kg = scene.grain_mass_kg;
+  st.grains_on_plate = n;
+  st.grains_lost = lost;
+  st.lost_mass_kg = lost_mass_kg;
+  st.base_particles = base_particles;
+  st.steps = sim.steps_taken();
+  st.time_step_s = sim.time_step_s();
+  st.wall_s = elapsed_s(wall_start);
+  st.particle_steps_per_s = st.wall_s > 0 ? static_cast<double>(moving_steps) / st.wall_s : 0.0;
+  st.settle_time_s = t0;
+  st.settle_at_rest = settle_at_rest;
+  st.lift_time_s = cylinder_present ? sim.time_s() - t0 : lift_time_s;
+  st.simulated_time_s = sim.time_s() - t0;
+  st.threads = omp_get_max_threads();
+  st.ended_by = ended_by;
+  st.final_quantile_speed_m_s = rest.last().quantile_speed_m_s;
+  st.final_max_speed_m_s = rest.last().max_speed_m_s;
+  st.final_kinetic_energy_mean_j = sim.diagnostics().kinetic_energy_mean_j();
+  result.spec = to_json(spec);
+  result.seed = spec.run.seed;
+  result.version = SCREE_VERSION;
+  return result;
+}
+
+}  // namespace scree::repose
