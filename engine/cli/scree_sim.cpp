@@ -1,4 +1,4 @@
-// scree-sim: runs one flume job spec locally and writes the result document.
+// scree-sim: runs one job spec locally (a flume, or an angle-of-repose test) and writes its result document.
 //   scree-sim run JOB.json --out RESULT.json [--threads N] [--vtk DIR] [--progress]
 //                 [--state-out STATE.json] [--state-in STATE.json] [--final-state-out FINAL.json]
 //   scree-sim validate JOB.json
@@ -16,6 +16,9 @@
 #include "cli/progress_line.hpp"
 #ifdef SCREE_WITH_CALIBRATE
 #include "cli/calibrate_command.hpp"
+#endif
+#ifdef SCREE_WITH_REPOSE
+#include "repose/run_repose_job.hpp"
 #endif
 #include "scenario/run_flume_job.hpp"
 #include "scenario/vtk_writer.hpp"
@@ -80,9 +83,63 @@ int cmd_validate(const std::vector<std::string>& args) {
   if (args.size() != 1) return usage_error("validate takes one JOB.json");
   const auto spec = load_spec(args[0]);
   if (!spec) return kExitInvalid;
-  std::cout << args[0] << ": valid (" << spec->species.size() << " species, "
-            << spec->flume.segments.size() << " segments)\n";
+  if (spec->scenario == "flume")
+    std::cout << args[0] << ": valid (" << spec->species.size() << " species, " << spec->flume.segments.size()
+              << " segments)\n";
+  else
+    std::cout << args[0] << ": valid (scenario " << spec->scenario << ", " << spec->species.size() << " species)\n";
   return kExitOk;
+}
+
+// The angle-of-repose test (scenario "repose"): its own run and result document (docs/repose.md).
+// `partial_path` exists (the caller probed it); the result is written there and renamed into place.
+int run_repose(const JobSpec& spec, const std::string& job_path, const std::string& out_path,
+               const std::string& partial_path, int threads, bool progress) {
+#ifdef SCREE_WITH_REPOSE
+  try {
+    repose::ReposeRunOptions options;
+    options.threads = threads;
+    ProgressLine line(std::cerr);
+    if (progress) {
+      options.progress_interval_wall_s = 0.5;
+      options.on_progress = [&](const RunProgress& p) {
+        line.show(p);
+        return true;
+      };
+    }
+    const repose::ReposeResult result = repose::run_repose_job(spec, options);
+    if (progress) line.finish();
+    std::ofstream out(partial_path);
+    out << repose::to_json(result).dump(1) << "\n";
+    if (!out.flush() || std::rename(partial_path.c_str(), out_path.c_str()) != 0) {
+      std::cerr << "scree-sim: writing " << out_path << " failed\n";
+      return kExitFailed;
+    }
+    std::fprintf(stderr, "scree-sim: %s -> %s: %zu grains (%zu lost), angle of repose %s deg, %s after %.2f s, %.1f s wall\n",
+                 job_path.c_str(), out_path.c_str(), result.stats.grains, result.stats.grains_lost,
+                 result.angle.angle_deg ? std::to_string(*result.angle.angle_deg).c_str() : "n/a",
+                 std::string(to_string(result.stats.ended_by)).c_str(), result.stats.simulated_time_s,
+                 result.stats.wall_s);
+    return kExitOk;
+  } catch (const InvalidInput& e) {
+    std::remove(partial_path.c_str());
+    std::cerr << job_path << ": invalid job spec:\n";
+    for (const FieldError& fe : e.errors()) std::cerr << "  " << fe.pointer << ": " << fe.message << "\n";
+    return kExitInvalid;
+  } catch (const std::exception& e) {
+    std::remove(partial_path.c_str());
+    std::cerr << "scree-sim: run failed: " << e.what() << "\n";
+    return kExitFailed;
+  }
+#else
+  (void)spec;
+  (void)out_path;
+  (void)threads;
+  (void)progress;
+  std::remove(partial_path.c_str());
+  std::cerr << "scree-sim: " << job_path << " is a repose job, and this build has no repose module (SCREE_MODULES)\n";
+  return kExitFailed;
+#endif
 }
 
 int cmd_run(const std::vector<std::string>& args) {
@@ -141,6 +198,15 @@ int cmd_run(const std::vector<std::string>& args) {
       std::cerr << "scree-sim: cannot write " << out_path << " (creating " << partial_path << " failed)\n";
       return kExitFailed;
     }
+  }
+
+  if (spec->scenario == "repose") {
+    if (!vtk_dir.empty() || !state_out_path.empty() || !state_in_path.empty() || !final_state_path.empty() ||
+        json_progress) {
+      std::remove(partial_path.c_str());
+      return usage_error("--vtk, --state-out, --state-in, --final-state-out and --json-progress are for flume jobs");
+    }
+    return run_repose(*spec, job_path, out_path, partial_path, threads, progress);
   }
 
   RunHooks hooks;
