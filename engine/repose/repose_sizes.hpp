@@ -8,8 +8,10 @@
 // high as it is wide spreads into a cone of radius about 1.1 cylinder diameters at 30-35 deg
 // (volume balance), so the flank spans 7-9 mean diameters: 7-9 radial bins of one diameter each.
 // Wall effects on the packing reach 2-3 grain diameters (Zhou et al. 2001, Phys. Rev. E 64:021301,
-// on the container thickness), small against that. A plate of 3 cylinder diameters holds the
-// cone with room to spare down to about 20 deg; flatter heaps lose their toe over its edge (counted).
+// on the container thickness), small against that. A plate of 4 cylinder diameters holds the
+// cone down to about 10 deg (R = (3 R_c^2 H / tan a)^(1/3) for a settled fill of height H ~ 2 R_c:
+// 1.6 cylinder diameters at 10 deg); flatter heaps lose their toe over its edge (counted). With 3
+// the paper's large grains at 17 deg reached the edge.
 #include <algorithm>
 #include <vector>
 
@@ -18,7 +20,7 @@
 namespace scree::repose {
 
 inline constexpr double kCylinderPerLargestGrain = 10.0;
-inline constexpr double kPlatePerCylinder = 3.0;
+inline constexpr double kPlatePerCylinder = 4.0;
 
 // The largest diameter any species can produce (m); 0 without species.
 inline double largest_grain_diameter_m(const std::vector<SpeciesSpec>& species) {

@@ -165,13 +165,13 @@ struct ReposeFitSpec {
 // The angle-of-repose test (scenario "repose"): the grains fill a cylinder standing on a rough
 // circular plate, settle, and the cylinder is lifted; grains that leave the plate are removed.
 // Sizes of 0 are derived (repose/repose_sizes.hpp): the cylinder is 10 x the largest grain
-// diameter wide and as tall as the loose fill needs, the plate 3 x the cylinder.
+// diameter wide and as tall as the loose fill needs, the plate 4 x the cylinder.
 struct ReposeSpec {
   double cylinder_diameter_m = 0.0;   // between opposite faces of the polygonal cylinder; 0: automatic
   double cylinder_height_m = 0.0;     // 0: automatic (above the loose fill)
   std::uint64_t cylinder_sides = 24;  // faces of the polygonal prism; in [8, 128]
   double lift_speed_m_s = 0.1;        // upward speed of the cylinder; 0: removed at once (collapse)
-  double plate_diameter_m = 0.0;      // grains beyond it have fallen off; 0: 3 x cylinder diameter
+  double plate_diameter_m = 0.0;      // grains beyond it have fallen off; 0: 4 x cylinder diameter
   BaseSpec base;                      // the plate's surface: fixed spheres or flat
   ReposeFitSpec fit;
 

@@ -72,7 +72,7 @@ void check_repose_sizes(const JobSpec& spec, FieldErrors& errors) {
   if (!cylinder_ok) return;
   if (rp.plate_diameter_m > 0.0 && !(rp.plate_diameter_m > cylinder))
     errors.push_back({"/repose/plate_diameter_m", "must be > the cylinder diameter (" + format_number(cylinder) +
-                                                      " m), or 0 (automatic: 3 x the cylinder)"});
+                                                      " m), or 0 (automatic: 4 x the cylinder)"});
   if (rp.base.kind == "particles" && rp.base.diameter_m > 0.25 * cylinder)
     errors.push_back({"/repose/base/diameter_m",
                       "must be <= a quarter of the cylinder diameter (" + format_number(0.25 * cylinder) +

@@ -79,7 +79,7 @@ TEST(ReposeScene, AFlatPlateIsOneWallOfThePlatesMaterial) {
   ASSERT_EQ(scene.simulation.walls().size(), 25u);
   EXPECT_EQ(scene.simulation.walls()[0].material(), 1);  // species_count: the plate
   EXPECT_EQ(scene.simulation.walls()[1].material(), 2);  // species_count + 1: the cylinder
-  EXPECT_NEAR(scene.simulation.walls()[0].aabb_max().x(), 0.15, 1e-12);  // 3 x the cylinder
+  EXPECT_NEAR(scene.simulation.walls()[0].aabb_max().x(), 0.2, 1e-12);  // 4 x the cylinder
 }
 
 TEST(ReposeScene, ACylinderLowerThanTheLooseFillIsAnErrorAtItsHeight) {

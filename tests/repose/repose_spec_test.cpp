@@ -76,7 +76,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "must be a number"},
         RuleCase{"plate_negative", "/repose/plate_diameter_m", "-1", "/repose/plate_diameter_m", "must be >= 0"},
         RuleCase{"plate_not_wider_than_cylinder", "/repose/plate_diameter_m", "0.2", "/repose/plate_diameter_m",
-                 "must be > the cylinder diameter (0.2 m), or 0 (automatic: 3 x the cylinder)"},
+                 "must be > the cylinder diameter (0.2 m), or 0 (automatic: 4 x the cylinder)"},
         RuleCase{"base_kind", "/repose/base/kind", "\"rough\"", "/repose/base/kind",
                  "must be one of \"particles\", \"flat\""},
         RuleCase{"base_diameter_positive", "/repose/base/diameter_m", "0", "/repose/base/diameter_m", "must be > 0"},
