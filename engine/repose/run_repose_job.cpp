@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "observables/bulk_state.hpp"
 #include "observables/rest_detector.hpp"
@@ -109,6 +113,142 @@ class Progress {
   Clock::time_point start_, last_;
 };
 
+// One run's state across its phases, in the order run_repose_job calls them.
+class ReposeRun {
+ public:
+  ReposeRun(const JobSpec& spec, const ReposeRunOptions& options, Clock::time_point wall_start)
+      : spec_(spec),
+        progress_(options, wall_start),
+        scene_(build_repose_scene(spec, options.parallel_min_items)),
+        sim_(scene_.simulation),
+        base_particles_(sim_.particles().fixed_count()),
+        d_max_m_(largest_grain_diameter_m(spec.species)) {}
+
+  // Settles in the cylinder; true when run.settle_at_rest was met. The velocities end zeroed.
+  bool settle() {
+    RestDetector rest(spec_.run.settle_at_rest);
+    bool at_rest = false;
+    while (sim_.time_s() < spec_.run.settle_max_time_s) {
+      advance(sim_.time_s() + kCheckIntervalS);
+      speeds_.update(sim_, "while settling in the cylinder");
+      const double t = sim_.time_s();
+      progress_.report(sim_, "settling", t, spec_.run.settle_max_time_s,
+                       kSettleShare * t / spec_.run.settle_max_time_s, moving_steps_);
+      if (rest.update(t, speeds_.view())) {
+        at_rest = true;
+        break;
+      }
+    }
+    sim_.zero_velocities();
+    return at_rest;
+  }
+
+  // From t = 0: lifts the cylinder until its bottom clears the highest grain, then follows the heap
+  // to rest, removing grains that leave the plate; records the series and fills the lift, loss
+  // and ending statistics.
+  void lift_and_spread(ReposeSeries& series, ReposeStats& st) {
+    t0_s_ = sim_.time_s();
+    const double lift_speed = spec_.repose.lift_speed_m_s;
+    if (lift_speed > 0.0) {
+      for (const std::size_t w : scene_.geometry.cylinder_walls)
+        sim_.set_wall_velocity(w, Vec3(0.0, 0.0, lift_speed));
+    } else {
+      remove_cylinder();
+    }
+    auto cylinder_bottom_m = [&]() { return lift_speed * (sim_.time_s() - t0_s_); };
+    const double plate_radius_m = 0.5 * scene_.geometry.plate_diameter_m;
+    RestDetector rest(spec_.run.at_rest);
+    const double interval = spec_.run.output_interval_s;
+    const double end = spec_.run.end_time_s;
+    const auto frames = static_cast<std::size_t>(std::floor(end / interval + 1e-9));
+    st.ended_by = EndedBy::end_time;
+    for (std::size_t frame = 0; frame <= frames; ++frame) {
+      const double t_out = std::min(static_cast<double>(frame) * interval, end);
+      while (sim_.time_s() - t0_s_ < t_out - 1e-12) {
+        advance(std::min(t0_s_ + t_out, sim_.time_s() + kCheckIntervalS));
+        if (cylinder_present_ && cylinder_bottom_m() > highest_grain_top_m(sim_) + kClearanceDiameters * d_max_m_)
+          remove_cylinder();
+        const double t = sim_.time_s() - t0_s_;
+        progress_.report(sim_, cylinder_present_ ? "lifting" : "spreading", t, end,
+                         kSettleShare + (1.0 - kSettleShare) * t / end, moving_steps_);
+      }
+      st.grains_lost += remove_fallen_grains(sim_, plate_radius_m, st.lost_mass_kg);
+      speeds_.update(sim_, "at t = " + std::to_string(t_out) + " s");
+      const BulkState bulk = bulk_state(sim_.diagnostics());
+      series.t_s.push_back(t_out);
+      series.kinetic_energy_mean_j.push_back(bulk.kinetic_energy_mean_j);
+      series.coordination_number.push_back(bulk.coordination_number);
+      series.coordination_number_all.push_back(bulk.coordination_number_all);
+      series.cylinder_bottom_m.push_back(cylinder_present_ ? std::optional<double>(cylinder_bottom_m()) : std::nullopt);
+      if (!cylinder_present_ && rest.update(t_out, speeds_.view())) {
+        st.ended_by = EndedBy::at_rest;
+        break;
+      }
+      if (cylinder_present_) rest.reset();
+    }
+    st.lift_time_s = cylinder_present_ ? sim_.time_s() - t0_s_ : lift_time_s_;
+    st.final_quantile_speed_m_s = rest.last().quantile_speed_m_s;
+    st.final_max_speed_m_s = rest.last().max_speed_m_s;
+  }
+
+  // The heap's angle, from the grains left on the plate.
+  HeapAngle fit_heap() const {
+    const ParticleStore& p = sim_.particles();
+    const std::size_t n = p.moving_count();
+    HeapFitSettings fit;
+    fit.sectors = static_cast<std::size_t>(spec_.repose.fit.sectors);
+    fit.bin_width_m = spec_.repose.fit.bin_width_m > 0.0 ? spec_.repose.fit.bin_width_m : scene_.mean_diameter_m;
+    fit.flank_low_fraction = spec_.repose.fit.flank_low_fraction;
+    fit.flank_high_fraction = spec_.repose.fit.flank_high_fraction;
+    fit.plate_surface_m = scene_.geometry.plate_surface_m;
+    fit.max_radius_m = 0.5 * scene_.geometry.plate_diameter_m;
+    return fit_heap_angle(p.position_m().subspan(0, n), p.radius_m().subspan(0, n), fit);
+  }
+
+  // The run's totals (the phases' own statistics are filled by them).
+  void totals(ReposeStats& st, Clock::time_point wall_start) const {
+    st.grains = scene_.grains;
+    st.grain_mass_kg = scene_.grain_mass_kg;
+    st.grains_on_plate = sim_.particles().moving_count();
+    st.base_particles = base_particles_;
+    st.steps = sim_.steps_taken();
+    st.time_step_s = sim_.time_step_s();
+    st.wall_s = elapsed_s(wall_start);
+    st.particle_steps_per_s = st.wall_s > 0 ? static_cast<double>(moving_steps_) / st.wall_s : 0.0;
+    st.settle_time_s = t0_s_;
+    st.simulated_time_s = sim_.time_s() - t0_s_;
+    st.threads = omp_get_max_threads();
+    st.final_kinetic_energy_mean_j = sim_.diagnostics().kinetic_energy_mean_j();
+  }
+
+  const ReposeScene& scene() const { return scene_; }
+
+ private:
+  void advance(double until_s) {
+    while (sim_.time_s() < until_s - 1e-12) {
+      sim_.step();
+      moving_steps_ += sim_.particles().moving_count();
+    }
+  }
+  void remove_cylinder() {
+    for (const std::size_t w : scene_.geometry.cylinder_walls) sim_.remove_wall(w);
+    cylinder_present_ = false;
+    lift_time_s_ = sim_.time_s() - t0_s_;
+  }
+
+  const JobSpec& spec_;
+  Progress progress_;
+  ReposeScene scene_;
+  Simulation& sim_;
+  const std::size_t base_particles_;
+  const double d_max_m_;
+  GrainSpeeds speeds_;
+  std::uint64_t moving_steps_ = 0;
+  double t0_s_ = 0.0;  // the lift's start on the simulation clock
+  bool cylinder_present_ = true;
+  double lift_time_s_ = 0.0;
+};
+
 }  // namespace
 
 ReposeResult run_repose_job(const JobSpec& spec, const ReposeRunOptions& options) {
@@ -116,130 +256,15 @@ ReposeResult run_repose_job(const JobSpec& spec, const ReposeRunOptions& options
     throw InvalidInput({{"/scenario", "must be \"repose\" for the angle-of-repose run (got \"" + spec.scenario + "\")"}});
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const Clock::time_point wall_start = Clock::now();
-  Progress progress(options, wall_start);
-
-  ReposeScene scene = build_repose_scene(spec, options.parallel_min_items);
-  Simulation& sim = scene.simulation;
-  const ReposeGeometry& geometry = scene.geometry;
-  const std::size_t base_particles = sim.particles().fixed_count();
-  const double d_max = largest_grain_diameter_m(spec.species);
-  std::uint64_t moving_steps = 0;
-  auto advance = [&](double until_s) {
-    while (sim.time_s() < until_s - 1e-12) {
-      sim.step();
-      moving_steps += sim.particles().moving_count();
-    }
-  };
-  GrainSpeeds speeds;
-
-  // Settle in the cylinder.
-  bool settle_at_rest = false;
-  {
-    RestDetector rest(spec.run.settle_at_rest);
-    while (sim.time_s() < spec.run.settle_max_time_s) {
-      advance(sim.time_s() + kCheckIntervalS);
-      speeds.update(sim, "while settling in the cylinder");
-      const double t = sim.time_s();
-      progress.report(sim, "settling", t, spec.run.settle_max_time_s, kSettleShare * t / spec.run.settle_max_time_s,
-                      moving_steps);
-      if (rest.update(t, speeds.view())) {
-        settle_at_rest = true;
-        break;
-      }
-    }
-    sim.zero_velocities();
-  }
-  const double t0 = sim.time_s();
-
-  // Lift, then rest. The cylinder stands until its bottom clears the highest grain.
-  const double lift_speed = spec.repose.lift_speed_m_s;
-  bool cylinder_present = true;
-  double lift_time_s = 0.0;
-  auto remove_cylinder = [&]() {
-    for (const std::size_t w : geometry.cylinder_walls) sim.remove_wall(w);
-    cylinder_present = false;
-    lift_time_s = sim.time_s() - t0;
-  };
-  auto cylinder_bottom_m = [&]() { return lift_speed * (sim.time_s() - t0); };
-  if (lift_speed > 0.0) {
-    for (const std::size_t w : geometry.cylinder_walls) sim.set_wall_velocity(w, Vec3(0.0, 0.0, lift_speed));
-  } else {
-    remove_cylinder();
-  }
-  auto check_lift = [&]() {
-    if (cylinder_present && cylinder_bottom_m() > highest_grain_top_m(sim) + kClearanceDiameters * d_max)
-      remove_cylinder();
-  };
-
+  ReposeRun run(spec, options, wall_start);
   ReposeResult result;
-  ReposeSeries& series = result.series;
-  const double plate_radius_m = 0.5 * geometry.plate_diameter_m;
-  double lost_mass_kg = 0.0;
-  std::size_t lost = 0;
-  EndedBy ended_by = EndedBy::end_time;
-  RestDetector rest(spec.run.at_rest);
-  const double interval = spec.run.output_interval_s;
-  const double end = spec.run.end_time_s;
-  const auto frames = static_cast<std::size_t>(std::floor(end / interval + 1e-9));
-  for (std::size_t frame = 0; frame <= frames; ++frame) {
-    const double t_out = std::min(static_cast<double>(frame) * interval, end);
-    while (sim.time_s() - t0 < t_out - 1e-12) {
-      advance(std::min(t0 + t_out, sim.time_s() + kCheckIntervalS));
-      check_lift();
-      const double t = sim.time_s() - t0;
-      progress.report(sim, cylinder_present ? "lifting" : "spreading", t, end,
-                      kSettleShare + (1.0 - kSettleShare) * t / end, moving_steps);
-    }
-    lost += remove_fallen_grains(sim, plate_radius_m, lost_mass_kg);
-    speeds.update(sim, "at t = " + std::to_string(t_out) + " s");
-    const BulkState bulk = bulk_state(sim.diagnostics());
-    series.t_s.push_back(t_out);
-    series.kinetic_energy_mean_j.push_back(bulk.kinetic_energy_mean_j);
-    series.coordination_number.push_back(bulk.coordination_number);
-    series.coordination_number_all.push_back(bulk.coordination_number_all);
-    series.cylinder_bottom_m.push_back(cylinder_present ? std::optional<double>(cylinder_bottom_m()) : std::nullopt);
-    if (!cylinder_present && rest.update(t_out, speeds.view())) {
-      ended_by = EndedBy::at_rest;
-      break;
-    }
-    if (cylinder_present) rest.reset();
-  }
-
-  // The heap's angle, from the grains left on the plate.
-  const ParticleStore& p = sim.particles();
-  const std::size_t n = p.moving_count();
-  HeapFitSettings fit;
-  fit.sectors = static_cast<std::size_t>(spec.repose.fit.sectors);
-  fit.bin_width_m = spec.repose.fit.bin_width_m > 0.0 ? spec.repose.fit.bin_width_m : scene.mean_diameter_m;
-  fit.flank_low_fraction = spec.repose.fit.flank_low_fraction;
-  fit.flank_high_fraction = spec.repose.fit.flank_high_fraction;
-  fit.plate_surface_m = geometry.plate_surface_m;
-  fit.max_radius_m = plate_radius_m;
-  result.angle = fit_heap_angle(p.position_m().subspan(0, n), p.radius_m().subspan(0, n), fit);
-  result.mean_diameter_m = scene.mean_diameter_m;
-  result.geometry = geometry;
-  result.species_names = scene.species_names;
-
-  ReposeStats& st = result.stats;
-  st.grains = scene.grains;
-  st.grain_mass_kg = scene.grain_mass_kg;
-  st.grains_on_plate = n;
-  st.grains_lost = lost;
-  st.lost_mass_kg = lost_mass_kg;
-  st.base_particles = base_particles;
-  st.steps = sim.steps_taken();
-  st.time_step_s = sim.time_step_s();
-  st.wall_s = elapsed_s(wall_start);
-  st.particle_steps_per_s = st.wall_s > 0 ? static_cast<double>(moving_steps) / st.wall_s : 0.0;
-  st.settle_time_s = t0;
-  st.settle_at_rest = settle_at_rest;
-  st.lift_time_s = cylinder_present ? sim.time_s() - t0 : lift_time_s;
-  st.simulated_time_s = sim.time_s() - t0;
-  st.threads = omp_get_max_threads();
-  st.ended_by = ended_by;
-  st.final_quantile_speed_m_s = rest.last().quantile_speed_m_s;
-  st.final_max_speed_m_s = rest.last().max_speed_m_s;
-  st.final_kinetic_energy_mean_j = sim.diagnostics().kinetic_energy_mean_j();
+  result.stats.settle_at_rest = run.settle();
+  run.lift_and_spread(result.series, result.stats);
+  result.angle = run.fit_heap();
+  run.totals(result.stats, wall_start);
+  result.mean_diameter_m = run.scene().mean_diameter_m;
+  result.geometry = run.scene().geometry;
+  result.species_names = run.scene().species_names;
   result.spec = to_json(spec);
   result.seed = spec.run.seed;
   result.version = SCREE_VERSION;
