@@ -71,31 +71,37 @@ json run_json(const RunSpec& r) {
           {"integrator", r.integrator}};
 }
 
+// The document as for a flume job; spec_json::write_scenario_json adds "scenario" and, for a
+// repose job, swaps the flume's sections for its own.
+json sections_json(const JobSpec& spec) {
+  json species = json::array();
+  for (const auto& s : spec.species) species.push_back(species_json(s));
+  return {{"name", spec.name},
+          {"tags", spec.tags},
+          {"species", std::move(species)},
+          {"material", material_json(spec.material)},
+          {"contact",
+           {{"preset", spec.contact.preset},
+            {"rolling_model", spec.contact.rolling_model},
+            {"damping", spec.contact.damping},
+            {"tangential_coulomb", spec.contact.tangential_coulomb},
+            {"history_projection", spec.contact.history_projection},
+            {"flow_flow", interaction_json(spec.contact.flow_flow)},
+            {"flow_base", interaction_json(spec.contact.flow_base)},
+            {"flow_wall", interaction_json(spec.contact.flow_wall)}}},
+          {"flume", flume_json(spec.flume)},
+          {"run", run_json(spec.run)},
+          {"observables",
+           {{"deposit_bin_width_m", spec.observables.deposit_bin_width_m},
+            {"segregation_bin_width_m", spec.observables.segregation_bin_width_m},
+            {"stations_x_m", spec.observables.stations_x_m}}},
+          {"air", {{"density_kg_m3", spec.air.density_kg_m3}, {"drag_coefficient", spec.air.drag_coefficient}}}};
+}
+
 }  // namespace
 
 nlohmann::json to_json(const JobSpec& spec) {
-  json species = json::array();
-  for (const auto& s : spec.species) species.push_back(species_json(s));
-  json doc = {{"name", spec.name},
-              {"tags", spec.tags},
-              {"species", std::move(species)},
-              {"material", material_json(spec.material)},
-              {"contact",
-               {{"preset", spec.contact.preset},
-                {"rolling_model", spec.contact.rolling_model},
-                {"damping", spec.contact.damping},
-                {"tangential_coulomb", spec.contact.tangential_coulomb},
-                {"history_projection", spec.contact.history_projection},
-                {"flow_flow", interaction_json(spec.contact.flow_flow)},
-                {"flow_base", interaction_json(spec.contact.flow_base)},
-                {"flow_wall", interaction_json(spec.contact.flow_wall)}}},
-              {"flume", flume_json(spec.flume)},
-              {"run", run_json(spec.run)},
-              {"observables",
-               {{"deposit_bin_width_m", spec.observables.deposit_bin_width_m},
-                {"segregation_bin_width_m", spec.observables.segregation_bin_width_m},
-                {"stations_x_m", spec.observables.stations_x_m}}},
-              {"air", {{"density_kg_m3", spec.air.density_kg_m3}, {"drag_coefficient", spec.air.drag_coefficient}}}};
+  json doc = sections_json(spec);
   spec_json::write_scenario_json(spec, doc);
   return doc;
 }
