@@ -203,13 +203,28 @@ void print_summary(const RunOptions& o, const ResultDocument& r) {
                st.resumed_at_s ? (", resumed at " + std::to_string(*st.resumed_at_s) + " s").c_str() : "", st.wall_s);
 }
 
+// The options that only a flume run has (a repose test has no tank, gate or deposit frames).
+bool uses_flume_only_options(const RunOptions& o) {
+  return !o.vtk_dir.empty() || !o.state_out_path.empty() || !o.state_in_path.empty() ||
+         !o.final_state_path.empty() || !o.checkpoint_path.empty() || !o.resume_path.empty() || o.json_progress;
+}
+
 }  // namespace
 
-int run_command(const std::vector<std::string>& args) {
+int run_command(const std::vector<std::string>& args, const ScenarioRunner& repose) {
   RunOptions o;
   if (const std::string error = parse_run_options(args, o); !error.empty()) return usage_error(error);
   const auto spec = load_spec(o.job_path);
   if (!spec) return kExitInvalid;
+  if (spec->scenario == "repose") {
+    if (!repose) {
+      std::cerr << "scree-sim: " << o.job_path << " is a repose job, and this build has no repose module (SCREE_MODULES)\n";
+      return kExitFailed;
+    }
+    if (uses_flume_only_options(o))
+      return usage_error("--vtk, --state-out, --state-in, --final-state-out, --checkpoint, --resume and --json-progress are for flume jobs");
+    return repose(*spec, ScenarioRunArgs{o.job_path, o.out_path, o.threads, o.progress});
+  }
   RunHooks hooks;
   if (!load_start(o, hooks)) return kExitInvalid;
   std::unique_ptr<VtkSeriesWriter> vtk;

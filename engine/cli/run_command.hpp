@@ -1,12 +1,29 @@
 #pragma once
-// scree-sim run: one flume job to its result document (options in run_command.cpp's usage text).
+// scree-sim run: one job to its result document (options in run_command.cpp's usage text).
+#include <functional>
 #include <string>
 #include <vector>
+
+namespace scree {
+struct JobSpec;
+}
 
 namespace scree::cli {
 
 extern const char* const kRunUsage;
-// Exit codes: 0 success, 2 invalid spec, checkpoint or usage, 1 the run failed.
-int run_command(const std::vector<std::string>& args);
+
+// What a scenario other than the flume gets from `scree-sim run` (the flume-only options are
+// refused before it is called).
+struct ScenarioRunArgs {
+  std::string job_path, out_path;
+  int threads = 0;  // 0: all cores
+  bool progress = false;
+};
+// Runs a non-flume scenario's job; returns the exit code.
+using ScenarioRunner = std::function<int(const JobSpec&, const ScenarioRunArgs&)>;
+
+// Exit codes: 0 success, 2 invalid spec, checkpoint or usage, 1 the run failed. `repose` runs
+// specs of scenario "repose" (empty when this build has no repose module).
+int run_command(const std::vector<std::string>& args, const ScenarioRunner& repose = {});
 
 }  // namespace scree::cli

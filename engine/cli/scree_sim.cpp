@@ -1,4 +1,4 @@
-// scree-sim: runs one flume job spec locally and writes the result document.
+// scree-sim: runs one job spec locally (a flume, or an angle-of-repose test) and writes its result document.
 //   scree-sim run JOB.json --out RESULT.json [...]          (cli/run_command.hpp)
 //   scree-sim validate JOB.json
 //   scree-sim schema
@@ -15,6 +15,9 @@
 #include "cli/run_command.hpp"
 #ifdef SCREE_WITH_CALIBRATE
 #include "cli/calibrate_command.hpp"
+#endif
+#ifdef SCREE_WITH_REPOSE
+#include "cli/repose_command.hpp"
 #endif
 #include "spec/job_cost_estimate.hpp"
 #include "spec/job_spec_json.hpp"
@@ -68,6 +71,10 @@ int cmd_validate(const std::vector<std::string>& args) {
   if (args.size() != 1) return usage_error("validate takes one JOB.json");
   const auto spec = load_spec(args[0]);
   if (!spec) return kExitInvalid;
+  if (spec->scenario != "flume") {
+    std::cout << args[0] << ": valid (scenario " << spec->scenario << ", " << spec->species.size() << " species)\n";
+    return kExitOk;
+  }
   std::cout << args[0] << ": valid (" << spec->species.size() << " species, "
             << spec->flume.segments.size() << " segments)\n";
   // The figures scree-server's admission control compares with its limits (docs/api.md).
@@ -88,7 +95,11 @@ int main(int argc, char** argv) {
   }
   const std::string command = args[0];
   args.erase(args.begin());
+#ifdef SCREE_WITH_REPOSE
+  if (command == "run") return cli::run_command(args, cli::run_repose_command);
+#else
   if (command == "run") return cli::run_command(args);
+#endif
   if (command == "validate") return cmd_validate(args);
 #ifdef SCREE_WITH_CALIBRATE
   if (command == "calibrate") return cli::calibrate_command(args);

@@ -1,6 +1,7 @@
 // to_json: the full job document, every default written out, in the layout of
 // schemas/job.schema.json. A species' material appears only when it overrides the job's.
 #include "spec/job_spec_json.hpp"
+#include "spec/repose_json.hpp"
 
 namespace scree {
 namespace {
@@ -70,9 +71,9 @@ json run_json(const RunSpec& r) {
           {"integrator", r.integrator}};
 }
 
-}  // namespace
-
-nlohmann::json to_json(const JobSpec& spec) {
+// The document as for a flume job; spec_json::write_scenario_json adds "scenario" and, for a
+// repose job, swaps the flume's sections for its own.
+json sections_json(const JobSpec& spec) {
   json species = json::array();
   for (const auto& s : spec.species) species.push_back(species_json(s));
   return {{"name", spec.name},
@@ -95,6 +96,14 @@ nlohmann::json to_json(const JobSpec& spec) {
             {"segregation_bin_width_m", spec.observables.segregation_bin_width_m},
             {"stations_x_m", spec.observables.stations_x_m}}},
           {"air", {{"density_kg_m3", spec.air.density_kg_m3}, {"drag_coefficient", spec.air.drag_coefficient}}}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const JobSpec& spec) {
+  json doc = sections_json(spec);
+  spec_json::write_scenario_json(spec, doc);
+  return doc;
 }
 
 }  // namespace scree
