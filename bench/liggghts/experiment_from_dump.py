@@ -7,8 +7,11 @@
 The first dump is the deposit, the others its repeats (other seeds of the same setup). As the
 paper weighed its deposits: the mass of each species in 0.2 m bins along the channel (x along the
 bed, x = 0 at the start of the runout channel, the slopes and the tank at x < 0), as cumulative
-percentages of the deposit's own mass at each bin's right edge, on one grid from the tank's back
-wall to the channel's end. Grains that left the channel are not in the dump and not in the mass.
+percentages at each bin's right edge, on one grid from the tank's back wall to the channel's end.
+With --released STATE.json (the settled tank the LIGGGHTS deck was made from, one per dump) the
+percentages are of the mass released, as Scree's result curves are (engine/calibrate/
+result_curves.hpp): grains that left the channel count as mass beyond its end, so a curve reaches
+100 % minus the lost share. Without it they are of the deposit's own mass.
 runout_m is the front as engine/observables/front_position.cpp finds it: from the grain at half
 the mass, the last grain before a gap along x wider than twice the largest diameter.
 """
@@ -61,11 +64,27 @@ def grid(spec, bin_width):
     return [round(first + bin_width * (k + 1), 10) for k in range(n)]
 
 
-def curves(grains, edges, names):
+def released_mass(state_path, names):
+    """Mass (kg) of each species, and of all, among the moving grains of a Scree settled state."""
+    with open(state_path) as f:
+        state = json.load(f)
+    state_names = state.get("species_names", names)
+    out = {"all": 0.0}
+    for p in state["particles"]:
+        if p.get("fixed"):
+            continue
+        m = p.get("density", DEFAULT_DENSITY) * 4.0 / 3.0 * math.pi * p["r"] ** 3
+        name = state_names[p["species"]]
+        out[name] = out.get(name, 0.0) + m
+        out["all"] += m
+    return out
+
+
+def curves(grains, edges, names, released=None):
     out = {}
     for name in ["all"] + names:
         g = [(x, m) for x, m, s, _ in grains if name == "all" or s == name]
-        total = sum(m for _, m in g)
+        total = released.get(name, 0.0) if released else sum(m for _, m in g)
         if total <= 0:
             continue
         out[name] = [round(100.0 * sum(m for x, m in g if x <= e) / total, 6) for e in edges]
@@ -93,27 +112,33 @@ def main(argv):
     ap.add_argument("--name")
     ap.add_argument("--bin-width", type=float, default=0.2)
     ap.add_argument("--notes", default="")
+    ap.add_argument("--released", nargs="*", default=[],
+                    help="settled states the decks were made from (one per dump): percentages of the released mass")
     args = ap.parse_args(argv)
+    if args.released and len(args.released) != len(args.dumps):
+        ap.error("--released needs one settled state per dump")
     with open(args.spec) as f:
         spec = json.load(f)
     profile = deposit.Profile(spec.get("flume", {}))
     edges = grid(spec, args.bin_width)
     names = [s["name"] for s in spec["species"]]
     deposits = [typed_grains(p, profile, spec) for p in args.dumps]
+    released = [released_mass(p, names) for p in args.released] or [None] * len(deposits)
     doc = {
         "name": args.name or spec.get("name", "experiment"),
         "lab": "LIGGGHTS 3.8 stand-in (bench/liggghts)",
         "date": datetime.date.today().isoformat(),
         "flume": spec.get("flume", {}),
         "species": spec["species"],
-        "deposit": {"x_m": edges, "cumulative_percent": curves(deposits[0], edges, names)},
+        "deposit": {"x_m": edges, "cumulative_percent": curves(deposits[0], edges, names, released[0])},
         "runout_m": round(front(deposits[0]), 6),
         "notes": args.notes,
     }
     if "material" in spec:
         doc["material"] = spec["material"]
     if len(deposits) > 1:
-        doc["repeats"] = [{"x_m": edges, "cumulative_percent": curves(d, edges, names)} for d in deposits]
+        doc["repeats"] = [{"x_m": edges, "cumulative_percent": curves(d, edges, names, r)}
+                         for d, r in zip(deposits, released)]
     with open(args.out, "w") as f:
         json.dump(doc, f, indent=1)
         f.write("\n")

@@ -19,7 +19,7 @@ std::string percent_cell(const nlohmann::json& job) {
 }  // namespace
 
 int cmd_submit(const Context& ctx, const std::vector<std::string>& words) {
-  const Args args(words, {{"name", "tag"}, {"wait", "cancel-on-interrupt"}});
+  const Args args(words, {{"name", "tag", "preset"}, {"wait", "cancel-on-interrupt"}});
   expect_positionals(args.positionals(), 1, "JOB.json");
   const std::string path = args.positionals()[0];
   nlohmann::json spec = nlohmann::json::parse(read_text_file(path), nullptr, false);
@@ -27,6 +27,12 @@ int cmd_submit(const Context& ctx, const std::vector<std::string>& words) {
   if (!spec.is_object()) throw UsageError(path + " must hold a JSON object (a job spec)");
   if (const auto name = args.value("name")) spec["name"] = *name;
   if (const auto tags = args.values("tag"); !tags.empty()) spec["tags"] = tags;
+  // The model preset (contact.preset, e.g. liggghts-3.8); the server checks the name and that the
+  // spec's explicit model choices agree with it, and answers at /contact/preset.
+  if (const auto preset = args.value("preset")) {
+    if (!spec.contains("contact") || !spec["contact"].is_object()) spec["contact"] = nlohmann::json::object();
+    spec["contact"]["preset"] = *preset;
+  }
   const HttpClient client = ctx.client();
   const nlohmann::json job = client.post_json("/v1/jobs", spec);
   const std::string id = std::to_string(job.value("id", 0LL));

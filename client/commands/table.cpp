@@ -6,9 +6,10 @@ namespace scree::client {
 const std::vector<Command>& command_table() {
   static const std::vector<Command> table = {
       {"submit", "submit a job spec; prints the job id",
-       "usage: scree submit JOB.json [--name N] [--tag T]... [--wait] [--cancel-on-interrupt]\n\n"
+       "usage: scree submit JOB.json [--name N] [--tag T]... [--preset P] [--wait] [--cancel-on-interrupt]\n\n"
        "Submits the job spec in JOB.json and prints the job id. --name and --tag replace the spec's\n"
-       "name and tags. --wait follows the job (progress on stderr: a live line on a terminal, plain\n"
+       "name and tags. --preset sets contact.preset (scree | liggghts-3.8: the paper's LIGGGHTS\n"
+       "model). --wait follows the job (progress on stderr: a live line on a terminal, plain\n"
        "lines otherwise) and prints the runout summary; exit 4 when it fails or is cancelled. Ctrl-C\n"
        "while waiting leaves the job running unless --cancel-on-interrupt is given.\n",
        cmd_submit},

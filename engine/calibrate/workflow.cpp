@@ -315,6 +315,54 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
     rep.ambiguity = a;
   }
 
+  // A full-factorial design over `vars` (each from `start`, set relative to the base) with the
+  // baseline seeds, a quadratic response surface fitted to it (response_surface.hpp). Up to 2
+  // passes: the first variable's range is widened once when the optimum sits at an edge of it.
+  const auto fit_on_design = [&](const std::vector<const Candidate*>& design_candidates, std::vector<double> lo,
+                                 std::vector<double> hi, const std::vector<std::size_t>& levels, const JobSpec& start,
+                                 double interval_delta) {
+    SurfaceFit fit;
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<std::vector<double>> design;
+      std::vector<JobSpec> specs;
+      const std::size_t d = design_candidates.size();
+      std::vector<std::size_t> index(d, 0);
+      while (true) {
+        std::vector<double> u(d);
+        JobSpec s = start;
+        for (std::size_t k = 0; k < d; ++k) {
+          u[k] = levels[k] > 1 ? lo[k] + (hi[k] - lo[k]) * static_cast<double>(index[k]) / static_cast<double>(levels[k] - 1) : lo[k];
+          design_candidates[k]->set(s, base, u[k]);
+        }
+        design.push_back(u);
+        for (JobSpec& p : with_seeds(s, rep.seeds)) specs.push_back(std::move(p));
+        std::size_t k = 0;
+        while (k < d && ++index[k] == levels[k]) index[k++] = 0;
+        if (k == d) break;
+      }
+      stage("calibration");
+      const std::vector<DepositCurves> runs = sims.run(specs);
+      Eigen::MatrixXd means(static_cast<Eigen::Index>(design.size()), n);
+      for (std::size_t i = 0; i < design.size(); ++i) {
+        const std::vector<DepositCurves> r(runs.begin() + static_cast<std::ptrdiff_t>(i * rep.seeds.size()),
+                                           runs.begin() + static_cast<std::ptrdiff_t>((i + 1) * rep.seeds.size()));
+        means.row(static_cast<Eigen::Index>(i)) = observe_all(layout, r).colwise().mean();
+      }
+      fit = fit_response_surface(design, means, lo, hi, rep.measured, noise, interval_delta);  // d <= 2 by construction
+      const Candidate& c0 = *design_candidates[0];
+      const bool upper_edge = std::abs(fit.optimum[0] - hi[0]) < 1e-12 * std::max(1.0, std::abs(hi[0]));
+      const bool lower_edge = std::abs(fit.optimum[0] - lo[0]) < 1e-12 * std::max(1.0, std::abs(lo[0]));
+      if (pass == 0 && fit.at_edge && ((upper_edge && hi[0] < c0.max_value) || (lower_edge && lo[0] > c0.min_value))) {
+        const double width = hi[0] - lo[0];
+        if (upper_edge) hi[0] = std::min(c0.max_value, hi[0] + width);
+        else lo[0] = std::max(c0.min_value, lo[0] - width);
+        continue;
+      }
+      break;
+    }
+    return fit;
+  };
+
   // 6. Calibration: the effect (with its most similar existing parameter) on a small design.
   const auto calibrate_effects = [&](const std::vector<const Candidate*>& effects_in, JobSpec& out_spec,
                                      std::vector<CalibratedParameter>& out_params) {
@@ -376,46 +424,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
     if (sel.calibrated_null)
       for (std::size_t k = 0; k < missing.size(); ++k)
         if (&missing[k] == vars[0]) interval_delta = in.null.interval_delta[k];
-    // Up to 2 passes: widen the effect's range once when the optimum sits at its upper edge.
-    SurfaceFit fit;
-    for (int pass = 0; pass < 2; ++pass) {
-      std::vector<std::vector<double>> design;
-      std::vector<JobSpec> specs;
-      const std::size_t d = design_candidates.size();
-      std::vector<std::size_t> index(d, 0);
-      while (true) {
-        std::vector<double> u(d);
-        JobSpec s = base;
-        for (std::size_t k = 0; k < d; ++k) {
-          u[k] = levels[k] > 1 ? lo[k] + (hi[k] - lo[k]) * static_cast<double>(index[k]) / static_cast<double>(levels[k] - 1) : lo[k];
-          design_candidates[k]->set(s, base, u[k]);
-        }
-        design.push_back(u);
-        for (JobSpec& p : with_seeds(s, rep.seeds)) specs.push_back(std::move(p));
-        std::size_t k = 0;
-        while (k < d && ++index[k] == levels[k]) index[k++] = 0;
-        if (k == d) break;
-      }
-      stage("calibration");
-      const std::vector<DepositCurves> runs = sims.run(specs);
-      Eigen::MatrixXd means(static_cast<Eigen::Index>(design.size()), n);
-      for (std::size_t i = 0; i < design.size(); ++i) {
-        const std::vector<DepositCurves> r(runs.begin() + static_cast<std::ptrdiff_t>(i * rep.seeds.size()),
-                                           runs.begin() + static_cast<std::ptrdiff_t>((i + 1) * rep.seeds.size()));
-        means.row(static_cast<Eigen::Index>(i)) = observe_all(layout, r).colwise().mean();
-      }
-      fit = fit_response_surface(design, means, lo, hi, rep.measured, noise, interval_delta);  // d <= 2 by construction
-      const Candidate& c0 = *design_candidates[0];
-      const bool upper_edge = std::abs(fit.optimum[0] - hi[0]) < 1e-12 * std::max(1.0, std::abs(hi[0]));
-      const bool lower_edge = std::abs(fit.optimum[0] - lo[0]) < 1e-12 * std::max(1.0, std::abs(lo[0]));
-      if (pass == 0 && fit.at_edge && ((upper_edge && hi[0] < c0.max_value) || (lower_edge && lo[0] > c0.min_value))) {
-        const double width = hi[0] - lo[0];
-        if (upper_edge) hi[0] = std::min(c0.max_value, hi[0] + width);
-        else lo[0] = std::max(c0.min_value, lo[0] - width);
-        continue;
-      }
-      break;
-    }
+    const SurfaceFit fit = fit_on_design(design_candidates, lo, hi, levels, base, interval_delta);
     for (std::size_t k = 0; k < design_candidates.size() && k < fit.optimum.size(); ++k) {
       design_candidates[k]->set(out_spec, base, fit.optimum[k]);
       CalibratedParameter cp{design_candidates[k]->id, design_candidates[k]->unit, k < vars.size() ? "effect" : "existing",
@@ -470,6 +479,35 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
       existing[k].candidate->set(calibrated, base, v);
       rep.calibrated.push_back({existing[k].candidate->id, existing[k].candidate->unit, "existing", existing[k].base_value, v,
                                 std::nullopt, std::nullopt, false});
+    }
+    // The linear fit extrapolates each signature from one probe step; a re-tuning far beyond it
+    // (the paper's mu_b fitted in another contact law) needs the simulator's own response. The
+    // existing parameter that the fit moves most, in noise units (|change| x |whitened
+    // signature|), is re-fitted on a response-surface design around the linear estimate, the
+    // others held at theirs; its value gets a profile interval (response_surface.hpp).
+    if (options.design_levels > 1 && !existing.empty()) {
+      std::size_t top = 0;
+      double top_sigma = -1.0;
+      for (std::size_t k = 0; k < existing.size(); ++k) {
+        const double sigma = std::abs(sel.existing_fit.change[static_cast<Eigen::Index>(k)]) * existing[k].whitened.norm();
+        if (sigma > top_sigma) {
+          top_sigma = sigma;
+          top = k;
+        }
+      }
+      const Candidate& c = *existing[top].candidate;
+      const double v0 = existing[top].base_value;
+      const double change = sel.existing_fit.change[static_cast<Eigen::Index>(top)];
+      const double half = std::max(0.6 * std::abs(change), 0.5 * c.probe_step);
+      const std::vector<double> lo = {std::max(c.min_value, v0 + change - half)};
+      const std::vector<double> hi = {std::min(c.max_value, v0 + change + half)};
+      const SurfaceFit fit = fit_on_design({&c}, lo, hi, {options.design_levels}, calibrated, 3.84);
+      c.set(calibrated, base, fit.optimum[0]);
+      CalibratedParameter& cp = rep.calibrated[top];
+      cp.value = fit.optimum[0];
+      cp.interval_lo = fit.interval_lo;
+      cp.interval_hi = fit.interval_hi;
+      cp.at_design_edge = fit.at_edge;
     }
   } else if (!cal_effects.empty()) {
     calibrate_effects(cal_effects, calibrated, rep.calibrated);

@@ -16,10 +16,11 @@ int run_repose_command(const JobSpec& spec, const ScenarioRunArgs& args) {
   try {
     repose::ReposeRunOptions options;
     options.threads = args.threads;
-    if (args.progress) {
-      options.progress_interval_wall_s = 0.5;
-      options.on_progress = [&line](const RunProgress& p) {
-        line.show(p);
+    if (args.progress || args.json_progress) {
+      options.progress_interval_wall_s = args.json_progress ? 1.0 : 0.5;
+      options.on_progress = [&line, &args](const RunProgress& p) {
+        if (args.progress) line.show(p);
+        if (args.json_progress) std::cout << progress_json(p) << std::endl;
         return true;
       };
     }

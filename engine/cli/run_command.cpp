@@ -206,7 +206,7 @@ void print_summary(const RunOptions& o, const ResultDocument& r) {
 // The options that only a flume run has (a repose test has no tank, gate or deposit frames).
 bool uses_flume_only_options(const RunOptions& o) {
   return !o.vtk_dir.empty() || !o.state_out_path.empty() || !o.state_in_path.empty() ||
-         !o.final_state_path.empty() || !o.checkpoint_path.empty() || !o.resume_path.empty() || o.json_progress;
+         !o.final_state_path.empty() || !o.checkpoint_path.empty() || !o.resume_path.empty();
 }
 
 }  // namespace
@@ -222,8 +222,8 @@ int run_command(const std::vector<std::string>& args, const ScenarioRunner& repo
       return kExitFailed;
     }
     if (uses_flume_only_options(o))
-      return usage_error("--vtk, --state-out, --state-in, --final-state-out, --checkpoint, --resume and --json-progress are for flume jobs");
-    return repose(*spec, ScenarioRunArgs{o.job_path, o.out_path, o.threads, o.progress});
+      return usage_error("--vtk, --state-out, --state-in, --final-state-out, --checkpoint and --resume are for flume jobs");
+    return repose(*spec, ScenarioRunArgs{o.job_path, o.out_path, o.threads, o.progress, o.json_progress});
   }
   RunHooks hooks;
   if (!load_start(o, hooks)) return kExitInvalid;

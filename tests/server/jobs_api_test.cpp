@@ -183,5 +183,35 @@ TEST_F(JobsApi, MetricsCountRequestsByRouteAndJobsByState) {
   EXPECT_NE(m.body.find("scree_calibrations{state=\"running\"} 0"), std::string::npos) << m.body;
 }
 
+// A repose job (the angle-of-repose scenario) goes through the same queue and store: the
+// server runs it, keeps its result document, and the flume-only columns stay empty.
+TEST_F(JobsApi, ReposeJobRunsAndKeepsItsResult) {
+  const nlohmann::json spec = nlohmann::json::parse(R"({
+    "name": "server-repose", "scenario": "repose",
+    "material": {"youngs_modulus_pa": 1e7},
+    "species": [{"name": "small", "mass_kg": 0.2, "diameter_min_m": 0.008, "diameter_max_m": 0.012}],
+    "repose": {"cylinder_diameter_m": 0.06, "lift_speed_m_s": 0, "base": {"kind": "flat"}},
+    "run": {"end_time_s": 0.4, "output_interval_s": 0.1, "settle_max_time_s": 0.1}})");
+  const HttpReply sub = post_json(port(), "/v1/jobs", spec);
+  ASSERT_EQ(sub.status, 202) << sub.body;
+  const auto id = sub.json()["id"].get<long long>();
+  const nlohmann::json done = wait_for_status(port(), id, {"succeeded", "failed"});
+  ASSERT_EQ(done["status"], "succeeded") << done.dump();
+  const HttpReply result = http(port(), "GET", "/v1/jobs/" + std::to_string(id) + "/result");
+  ASSERT_EQ(result.status, 200) << result.body;
+  EXPECT_EQ(result.json()["scenario"], "repose");
+  EXPECT_TRUE(result.json().contains("angle_deg"));
+  EXPECT_GT(result.json()["heap_height_m"].get<double>(), 0.0);
+
+  // Bad input to the new scenario: the same JSON-pointer errors as the flume's.
+  nlohmann::json bad = spec;
+  bad["repose"]["cylinder_diameter_m"] = -1;
+  bad["flume"] = nlohmann::json::object();
+  const HttpReply refused = post_json(port(), "/v1/jobs", bad);
+  EXPECT_EQ(refused.status, 422) << refused.body;
+  EXPECT_NE(refused.body.find("/repose/cylinder_diameter_m"), std::string::npos) << refused.body;
+  EXPECT_NE(refused.body.find("/flume"), std::string::npos) << refused.body;
+}
+
 }  // namespace
 }  // namespace scree::server::test
