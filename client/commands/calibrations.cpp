@@ -67,6 +67,22 @@ std::string verdict_text(const nlohmann::json& v) {
     out += ' ';
     out += cell(e);
   }
+  // A name the verdict rules refused, and the rule that refused it (docs/calibration.md).
+  for (const auto& e : v.value("refused_effects", nlohmann::json::array())) {
+    out += " (refused ";
+    out += cell(e);
+    for (const auto& r : v.value("rules", nlohmann::json::array()))
+      if (r.is_object() && !r.value("passed", true)) {
+        out += ": ";
+        out += r.value("rule", std::string());
+        break;
+      }
+    out += ')';
+  }
+  if (v.contains("seeds") && v["seeds"].is_number()) {
+    out += "  seeds ";
+    out += cell(v["seeds"]);
+  }
   if (v.contains("w1_before_m") && v["w1_before_m"].is_number() && v.contains("w1_after_m") && v["w1_after_m"].is_number()) {
     out += "  W1 ";
     out += cell(v["w1_before_m"], 3);

@@ -15,6 +15,7 @@ add_library(scree_calibrate
   standin_model.cpp
   dem_simulator.cpp
   result_curves.cpp
+  verdict_rules.cpp
 )
 target_include_directories(scree_calibrate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(scree_calibrate PUBLIC scree_scenario scree_spec scree_svg_plot Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)

@@ -99,8 +99,10 @@ json to_json(const CalibrationReport& r) {
     holdouts.push_back({{"name", h.name}, {"gap_before", gap_json(h.before)}, {"gap_after", gap_json(h.after)},
                         {"gap_shrank", h.shrank}, {"w1_reduction", number(h.w1_reduction)}});
   json seeds = r.seeds, vseeds = r.validation_seeds;
+  json rules = json::array();
+  for (const VerdictRule& v : r.rules) rules.push_back({{"rule", v.rule}, {"passed", v.passed}, {"detail", v.detail}});
   return {{"verdict", {{"kind", to_string(r.kind)}, {"effects", r.effects}, {"values", values}, {"reason", r.reason},
-                       {"ambiguity", ambiguity}}},
+                       {"ambiguity", ambiguity}, {"rules", rules}, {"refused_effects", r.refused_effects}}},
           {"gap_test", {{"chi2", number(r.chi2_before)}, {"critical", number(r.chi2_critical)}, {"gap", r.gap},
                         {"observables", r.layout.size()}}},
           {"observables", {{"names", r.layout.names}, {"units", r.layout.units}, {"measured", numbers(r.measured)},

@@ -113,6 +113,16 @@ MarkdownReport render_markdown(const CalibrationReport& r, const std::string& st
     for (const std::string& e : r.effects) md << " `" << e << "`";
   }
   md << ". " << r.reason << ".\n\n";
+  if (!r.refused_effects.empty()) {
+    md << "Refused names:";
+    for (const std::string& e : r.refused_effects) md << " `" << e << "`";
+    md << ".\n\n";
+  }
+  if (!r.rules.empty()) {
+    md << "| verdict rule | passed | on |\n|---|---|---|\n";
+    for (const VerdictRule& v : r.rules) md << "| " << v.rule << " | " << (v.passed ? "yes" : "**no**") << " | " << v.detail << " |\n";
+    md << "\n";
+  }
   if (r.ambiguity) md << "Ambiguous pair (|cos| = " << fmt(r.ambiguity->cosine) << "): " << r.ambiguity->note << ".\n\n";
   md << "Gap test: χ² = " << fmt(r.chi2_before) << " over " << r.layout.size() << " observables, critical "
      << fmt(r.chi2_critical) << " (95 %). Noise: " << r.noise_source

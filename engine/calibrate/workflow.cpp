@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "calibrate/response_surface.hpp"
 #include "calibrate/sim_cache.hpp"
+#include "calibrate/verdict_rules.hpp"
 #include "core/field_error.hpp"
 #include "spec/job_spec_json.hpp"
 
@@ -465,7 +467,33 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
     return v;
   };
 
+  // The linear fit extrapolates each signature from one probe step; a re-tuning far beyond it
+  // (the paper's mu_b fitted in another contact law) needs the simulator's own response. One
+  // existing parameter is re-fitted on a response-surface design around its linear estimate
+  // (base + change), the others held as they are in `spec`; its value gets a profile interval
+  // (response_surface.hpp). Returns the design's fitted chi2 minimum.
+  const auto refine_existing = [&](std::size_t k, double change, JobSpec& spec) {
+    const Candidate& c = *existing[k].candidate;
+    const double v0 = existing[k].base_value;
+    const double half = std::max(0.6 * std::abs(change), 0.5 * c.probe_step);
+    const std::vector<double> lo = {std::max(c.min_value, v0 + change - half)};
+    const std::vector<double> hi = {std::min(c.max_value, v0 + change + half)};
+    const SurfaceFit fit = fit_on_design({&c}, lo, hi, {options.design_levels}, spec, 3.84);
+    c.set(spec, base, fit.optimum[0]);
+    auto cp = std::find_if(rep.calibrated.begin(), rep.calibrated.end(), [&](const CalibratedParameter& p) { return p.id == c.id; });
+    if (cp == rep.calibrated.end()) {
+      rep.calibrated.push_back({c.id, c.unit, "existing", v0, fit.optimum[0], std::nullopt, std::nullopt, false});
+      cp = rep.calibrated.end() - 1;
+    }
+    cp->value = fit.optimum[0];
+    cp->interval_lo = fit.interval_lo;
+    cp->interval_hi = fit.interval_hi;
+    cp->at_design_edge = fit.at_edge;
+    return fit.chi2_min;
+  };
+
   JobSpec calibrated = base;
+  bool refit_unexplained = false;  // an existing parameter re-fitted after an unexplained screen
   std::vector<const Candidate*> cal_effects;
   if (sel.kind == VerdictKind::named) {
     for (std::size_t e : sel.effects) cal_effects.push_back(missing[e].candidate);
@@ -480,37 +508,30 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
       rep.calibrated.push_back({existing[k].candidate->id, existing[k].candidate->unit, "existing", existing[k].base_value, v,
                                 std::nullopt, std::nullopt, false});
     }
-    // The linear fit extrapolates each signature from one probe step; a re-tuning far beyond it
-    // (the paper's mu_b fitted in another contact law) needs the simulator's own response. The
-    // existing parameter that the fit moves most, in noise units (|change| x |whitened
-    // signature|), is re-fitted on a response-surface design around the linear estimate, the
-    // others held at theirs; its value gets a profile interval (response_surface.hpp).
-    if (options.design_levels > 1 && !existing.empty()) {
-      std::size_t top = 0;
-      double top_sigma = -1.0;
-      for (std::size_t k = 0; k < existing.size(); ++k) {
-        const double sigma = std::abs(sel.existing_fit.change[static_cast<Eigen::Index>(k)]) * existing[k].whitened.norm();
-        if (sigma > top_sigma) {
-          top_sigma = sigma;
-          top = k;
-        }
-      }
-      const Candidate& c = *existing[top].candidate;
-      const double v0 = existing[top].base_value;
-      const double change = sel.existing_fit.change[static_cast<Eigen::Index>(top)];
-      const double half = std::max(0.6 * std::abs(change), 0.5 * c.probe_step);
-      const std::vector<double> lo = {std::max(c.min_value, v0 + change - half)};
-      const std::vector<double> hi = {std::min(c.max_value, v0 + change + half)};
-      const SurfaceFit fit = fit_on_design({&c}, lo, hi, {options.design_levels}, calibrated, 3.84);
-      c.set(calibrated, base, fit.optimum[0]);
-      CalibratedParameter& cp = rep.calibrated[top];
-      cp.value = fit.optimum[0];
-      cp.interval_lo = fit.interval_lo;
-      cp.interval_hi = fit.interval_hi;
-      cp.at_design_edge = fit.at_edge;
-    }
   } else if (!cal_effects.empty()) {
     calibrate_effects(cal_effects, calibrated, rep.calibrated);
+  } else if (sel.kind == VerdictKind::unexplained && rep.gap && !existing.empty() && options.design_levels > 1) {
+    // Nothing in the library is admissible and the linearised existing-only fit does not fit:
+    // the gap may still be a re-tuning too large for the linear screen. The existing parameter
+    // whose signature explains most of the residual on its own (|a.z| / |a|) is re-fitted on a
+    // design around its one-parameter least-squares change; the validation decides.
+    std::size_t top = 0;
+    double best = -1.0, top_change = 0.0;
+    for (std::size_t k = 0; k < existing.size(); ++k) {
+      const double norm2 = existing[k].whitened.squaredNorm();
+      if (norm2 <= 0.0) continue;
+      const double proj = existing[k].whitened.dot(rep.residual_whitened);
+      if (std::abs(proj) / std::sqrt(norm2) > best) {
+        best = std::abs(proj) / std::sqrt(norm2);
+        top = k;
+        const Candidate& c = *existing[k].candidate;
+        top_change = std::clamp(proj / norm2, c.min_value - existing[k].base_value, c.max_value - existing[k].base_value);
+      }
+    }
+    if (best > 0.0) {
+      refine_existing(top, top_change, calibrated);
+      refit_unexplained = true;
+    }
   }
 
   // 6-7. Validation at the optimum with fresh seeds, and the gap metrics.
@@ -554,9 +575,52 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
         rep.calibrated = candidate_params;
         v = *vc;
       } else if (!vc || vc->chi2 > vc->critical) {
-        rep.kind = VerdictKind::unexplained;
-        rep.reason = "the re-tuned existing parameters do not validate (chi2 " + std::to_string(v.chi2) + " > " +
-                     std::to_string(refute) + ") and no candidate does";
+        // Before "unexplained": the linear re-tuning may be off only because it extrapolates the
+        // signatures; the existing parameter it moves most (|change| x |whitened signature|) is
+        // re-fitted on the simulator's own response and validated on the same fresh seeds.
+        std::optional<Validation> vr;
+        std::string refit_id;
+        if (options.design_levels > 1 && !existing.empty()) {
+          std::size_t top = 0;
+          double top_sigma = -1.0;
+          for (std::size_t k = 0; k < existing.size(); ++k) {
+            const double sigma = std::abs(sel.existing_fit.change[static_cast<Eigen::Index>(k)]) * existing[k].whitened.norm();
+            if (sigma > top_sigma) {
+              top_sigma = sigma;
+              top = k;
+            }
+          }
+          stage("calibration");
+          refit_id = existing[top].candidate->id;
+          refine_existing(top, sel.existing_fit.change[static_cast<Eigen::Index>(top)], calibrated);
+          stage("validation");
+          vr = validate(calibrated, {});
+        }
+        if (vr && vr->chi2 <= refute) {
+          rep.reason = "the linearly re-tuned existing parameters did not validate; re-fitting " + refit_id +
+                       " on the simulator's own response does (chi2 " + std::to_string(vr->chi2) + " <= " +
+                       std::to_string(refute) + ")";
+          v = *vr;
+        } else {
+          rep.kind = VerdictKind::unexplained;
+          rep.reason = "the re-tuned existing parameters do not validate (chi2 " + std::to_string(vr ? vr->chi2 : v.chi2) +
+                       " > " + std::to_string(refute) + ") and no candidate does";
+          if (vr) v = *vr;
+        }
+      }
+    }
+    if (refit_unexplained) {
+      const CalibratedParameter& cp = rep.calibrated.front();  // the only one
+      const std::string what = cp.id + " " + std::to_string(cp.base_value) + " -> " + std::to_string(cp.value);
+      if (v.chi2 <= v.critical) {
+        rep.kind = VerdictKind::calibration_drift;
+        rep.reason = "the linear screen could not reach it, but re-fitting the existing " + what +
+                     " on the simulator's own response validates within the noise (chi2 " + std::to_string(v.chi2) +
+                     " <= " + std::to_string(v.critical) + ")";
+      } else {
+        rep.reason = "no candidate fits the gap within the noise; re-fitting the existing " + what +
+                     " is the best the model does (validation chi2 " + std::to_string(v.chi2) + " > " +
+                     std::to_string(v.critical) + "): the gaps after it are what the model still misses";
       }
     }
     rep.after_mean = v.mean;
@@ -583,6 +647,8 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
     rep.gap_shrank = rep.validated && gap_shrank(b, a);
     rep.w1_reduction = b.mean > 0.0 ? 1.0 - a.mean / b.mean : 0.0;
   }
+
+  apply_verdict_rules(library, rep);
 
   // Held-out mixtures: predicted with the calibrated values, never fitted.
   if (!holdouts.empty()) stage("holdouts");

@@ -90,10 +90,19 @@ struct HoldOutResult {
   double w1_reduction = 0.0;  // 1 - after/before of W1 (all)
 };
 
+// One of the rules a `named` verdict must pass (issue 15): whether it held, and why.
+struct VerdictRule {
+  std::string rule;    // "effect_off_value", "interval_covers_off_value", "range_bound", "gap_shrank"
+  bool passed = true;
+  std::string detail;  // the numbers it was decided on
+};
+
 struct CalibrationReport {
   VerdictKind kind = VerdictKind::no_discrepancy;
   std::vector<std::string> effects;
   std::string reason;
+  std::vector<VerdictRule> rules;            // checked on every `named` candidate verdict
+  std::vector<std::string> refused_effects;  // a name the rules refused (then not in `effects`)
   std::vector<CalibratedParameter> calibrated;
   ObservableLayout layout;
   Eigen::VectorXd measured, baseline_mean, after_mean, sigma, residual_whitened;

@@ -24,6 +24,7 @@ nlohmann::json verdict_summary(const nlohmann::json& report) {
   v["w1_band_before_m"] = report["gap_before"]["band"]["w1_m"].value("all", nlohmann::json());
   v["w1_band_after_m"] = report["gap_after"]["band"]["w1_m"].value("all", nlohmann::json());
   v["simulations"] = report["provenance"].value("simulations", nlohmann::json());
+  v["seeds"] = report.value("noise", nlohmann::json::object()).value("seeds", nlohmann::json());
   return v;
 }
 

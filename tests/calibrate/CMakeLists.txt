@@ -3,6 +3,7 @@ add_executable(scree_calibrate_tests
   hidden_effect_test.cpp
   report_test.cpp
   batch_simulator_test.cpp
+  verdict_rules_test.cpp
 )
 target_include_directories(scree_calibrate_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(scree_calibrate_tests PRIVATE

@@ -1,0 +1,84 @@
+#include "calibrate/verdict_rules.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace scree::calibrate {
+namespace {
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+}  // namespace
+
+// A name must be a change that the data support and that closes the gap (issue 15). Each
+// `named` effect is checked: its calibrated value is not its off value, its 95 % interval does
+// not contain the off value, it is not pinned at a bound of its physical range, and the W1 gap
+// of all mass is smaller after the calibration than before. A name that fails any rule is refused: when the data
+// are consistent with the effect being absent (off value inside the interval, or at it) and the
+// gap did not shrink, the alarm is not confirmed (no_discrepancy); otherwise nothing in the
+// library explains the gap (unexplained). Every rule's outcome is in the report.
+void apply_verdict_rules(const std::vector<Candidate>& library, CalibrationReport& rep) {
+  if (rep.kind != VerdictKind::named) return;
+  bool refuse = false, consistent_with_off = false, gap_grew = false;
+  for (const std::string& id : rep.effects) {
+    const auto c = std::find_if(library.begin(), library.end(), [&](const Candidate& x) { return x.id == id; });
+    const auto cp = std::find_if(rep.calibrated.begin(), rep.calibrated.end(),
+                                 [&](const CalibratedParameter& x) { return x.id == id; });
+    if (c == library.end() || cp == rep.calibrated.end() || !c->off_value) continue;
+    const double off = *c->off_value, width = std::max(c->max_value - c->min_value, 1e-300);
+    const double tolerance = 1e-6 * width;
+    const bool at_off = std::abs(cp->value - off) <= tolerance;
+    rep.rules.push_back({"effect_off_value", !at_off,
+                         id + " calibrated at " + number_text(cp->value) + ", off value " + number_text(off)});
+    if (cp->interval_lo && cp->interval_hi) {
+      const bool covers = *cp->interval_lo - tolerance <= off && off <= *cp->interval_hi + tolerance;
+      rep.rules.push_back({"interval_covers_off_value", !covers,
+                           id + " 95 % interval [" + number_text(*cp->interval_lo) + ", " + number_text(*cp->interval_hi) +
+                               "], off value " + number_text(off)});
+      consistent_with_off = consistent_with_off || covers;
+      refuse = refuse || covers;
+    }
+    const bool at_bound = std::abs(cp->value - c->min_value) <= tolerance || std::abs(cp->value - c->max_value) <= tolerance;
+    rep.rules.push_back({"range_bound", !at_bound,
+                         id + " calibrated at " + number_text(cp->value) + ", range [" + number_text(c->min_value) + ", " +
+                             number_text(c->max_value) + "]" + (at_bound ? ": pinned at a bound, the effect's real size is not known" : "")});
+    consistent_with_off = consistent_with_off || at_off;
+    refuse = refuse || at_off || at_bound;
+  }
+  if (rep.gap_before.w1_m.contains("all") && rep.gap_after.w1_m.contains("all")) {
+    const SeedStat& b = rep.gap_before.w1_m.at("all");
+    const SeedStat& a = rep.gap_after.w1_m.at("all");
+    // The calibrated model must be closer to the measurement than the baseline: a "fix" that
+    // leaves W1 as large as before (or larger) names nothing. (Shrinking beyond the 2-sigma seed
+    // band, rep.gap_shrank, is reported on its own; a real effect near the detection limit
+    // often shrinks the gap by less than that band.)
+    const bool smaller = rep.validated && a.mean < b.mean;
+    rep.rules.push_back({"gap_shrank", smaller,
+                         "W1(all) " + number_text(b.mean) + " -> " + number_text(a.mean) + " m (seed sd " +
+                             number_text(b.sd) + " / " + number_text(a.sd) + ")"});
+    refuse = refuse || !smaller;
+    gap_grew = !smaller;
+  }
+  if (!refuse) return;
+  std::string failed;
+  for (const VerdictRule& r : rep.rules)
+    if (!r.passed) failed += (failed.empty() ? "" : "; ") + r.rule + " (" + r.detail + ")";
+  rep.refused_effects = rep.effects;
+  rep.effects.clear();
+  if (consistent_with_off && (gap_grew || !rep.gap_shrank)) {
+    rep.kind = VerdictKind::no_discrepancy;
+    rep.reason = "the gap test fired, but the best candidate is consistent with being absent and calibrating it does "
+                 "not shrink the gap, so the alarm is not confirmed: " + failed;
+  } else {
+    rep.kind = VerdictKind::unexplained;
+    rep.reason = "a name was refused by the verdict rules: " + failed;
+  }
+}
+
+
+}  // namespace scree::calibrate
