@@ -29,9 +29,13 @@ using Simulator = std::function<DepositCurves(const JobSpec& spec)>;
 // (cancel, shutdown, a failed run).
 using BatchSimulator = std::function<std::vector<DepositCurves>(const std::vector<JobSpec>& specs)>;
 
+// Seed offset of the one retry a failed run gets in run_batch.
+inline constexpr std::uint64_t kRetrySeedOffset = 1000003;
+
 // Runs every spec, `threads` at a time (OpenMP; each run single-threaded), and returns the
-// results in input order, so the outcome does not depend on the thread count. Rethrows the first
-// failure (in input order) after all runs ended.
+// results in input order, so the outcome does not depend on the thread count. A run that throws
+// is retried once with seed + kRetrySeedOffset; after all runs ended the first run that failed
+// twice (in input order) is rethrown, naming both seeds and messages.
 std::vector<DepositCurves> run_batch(const Simulator& simulator, const std::vector<JobSpec>& specs, int threads);
 
 // `simulator` run through run_batch with `threads`, as a BatchSimulator.

@@ -2,6 +2,8 @@
 // report as with the per-run simulator, every batch distinct and new, stages in order.
 #include <gtest/gtest.h>
 
+#include <mutex>
+
 #include <set>
 
 #include "calibrate/candidates.hpp"
@@ -66,6 +68,37 @@ TEST(BatchSimulator, ItsExceptionsReachTheCaller) {
     throw std::runtime_error("cancelled");
   };
   EXPECT_THROW(run_calibration(measured, base, failing, options), std::runtime_error);
+}
+
+// A run that fails is retried once with another seed; one that fails twice names both seeds.
+TEST(RunBatch, AFailedRunIsRetriedOnceWithAnotherSeed) {
+  JobSpec a = testing::standin_base(), b = a;
+  a.run.seed = 1;
+  b.run.seed = 2;
+  std::vector<std::uint64_t> seen;
+  std::mutex m;
+  const Simulator flaky = [&](const JobSpec& s) {
+    {
+      std::lock_guard lock(m);
+      seen.push_back(s.run.seed);
+    }
+    if (s.run.seed == 2) throw std::runtime_error("grains exploded");
+    return standin_simulator()(s);
+  };
+  const std::vector<DepositCurves> out = run_batch(flaky, {a, b}, 1);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(seen, (std::vector<std::uint64_t>{1, 2, 2 + kRetrySeedOffset}));
+  EXPECT_EQ(out[1].x_m, standin_simulator()([&] { JobSpec r = b; r.run.seed = 2 + kRetrySeedOffset; return r; }()).x_m);
+
+  const Simulator broken = [](const JobSpec&) -> DepositCurves { throw std::runtime_error("no deposit"); };
+  try {
+    run_batch(broken, {a}, 1);
+    FAIL() << "expected a failure";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("seed 1 (no deposit)"), std::string::npos) << what;
+    EXPECT_NE(what.find("seed " + std::to_string(1 + kRetrySeedOffset)), std::string::npos) << what;
+  }
 }
 
 }  // namespace

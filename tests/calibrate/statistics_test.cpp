@@ -17,6 +17,29 @@
 namespace scree::calibrate {
 namespace {
 
+// A run whose grains all left the channel, or whose coarse species did, still gives observations:
+// the missing quantiles and runout censored at the grid's last edge, the front-tail share 100 %
+// (issue 15: such runs stopped the workflow with "deposit has no curve 'all'").
+TEST(Observables, RunsThatLostTheirGrainsAreCensoredNotErrors) {
+  const ObservableLayout layout = make_layout({0.5, 1.0, 1.5, 2.0}, {"all", "small", "large"}, "large");
+  DepositCurves nothing_left;  // no curves, no runout
+  const Eigen::VectorXd y0 = observe(layout, nothing_left);
+  ASSERT_EQ(static_cast<std::size_t>(y0.size()), layout.size());
+  for (Eigen::Index i = 0; i + 1 < y0.size(); ++i) EXPECT_DOUBLE_EQ(y0[i], 2.0) << layout.names[static_cast<std::size_t>(i)];
+  EXPECT_DOUBLE_EQ(y0[y0.size() - 1], 100.0);
+
+  // The small grains stayed (all by 1.0 m), the large left: their quantiles at the last edge.
+  DepositCurves small_only{{0.5, 1.0, 1.5, 2.0}, {{"all", {20, 40, 40, 40}}, {"small", {50, 100, 100, 100}}}, 0.9};
+  const Eigen::VectorXd y = observe(layout, small_only);
+  for (std::size_t i = 0; i < layout.size(); ++i) {
+    EXPECT_TRUE(std::isfinite(y[static_cast<Eigen::Index>(i)])) << layout.names[i];
+    if (layout.names[i].find("_large_") != std::string::npos) EXPECT_DOUBLE_EQ(y[static_cast<Eigen::Index>(i)], 2.0);
+  }
+  EXPECT_DOUBLE_EQ(y[2], 2.0);  // x50 of all: only 40 % of the released mass stayed, censored
+  EXPECT_LE(y[7], 1.0);         // x50 of the small grains: within the first metre
+  EXPECT_DOUBLE_EQ(y[static_cast<Eigen::Index>(layout.size()) - 2], 0.9);  // the runout as measured
+}
+
 TEST(Chi2Quantile, MatchesTables) {
   // Abramowitz & Stegun table 26.8.
   EXPECT_NEAR(chi2_quantile(10, 0.95), 18.307, 0.02);
