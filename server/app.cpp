@@ -122,7 +122,8 @@ int run_server(const ServerOptions& o) {
     slurm = s.get();
     executor = std::move(s);
   } else {
-    executor = std::make_unique<LocalProcessExecutor>(sim, fs::path(o.db_path + ".work"), o.kill_grace_s, o.job_nice);
+    executor = std::make_unique<LocalProcessExecutor>(sim, fs::path(o.db_path + ".work"), o.kill_grace_s, o.job_nice,
+                                                      CheckpointPolicy{o.checkpoint_every_s, o.checkpoint_every_min});
   }
 
   const char* vfs = nullptr;

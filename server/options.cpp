@@ -43,6 +43,9 @@ const char* usage_text() {
          "  --job-memory-floor-bytes B  that floor (default 1073741824)\n"
          "  --job-wall-factor F    each run's wall-clock limit: floor + F x estimated CPU-seconds / threads (10)\n"
          "  --job-wall-floor-s S   that floor (default 600)\n"
+         "  --checkpoint-every-s S each local flume run checkpoints every S simulated seconds (default 0.5;\n"
+         "                         0: no checkpoints); a run cut off by a crash or restart resumes from it\n"
+         "  --checkpoint-every-min M  ... or every M wall minutes, whichever comes first (default 5)\n"
          "  --job-nice N           added to each run's nice value, 0 to 19 (default 10: runs yield the CPU to\n"
          "                         the HTTP threads, and still get every cycle nothing else wants)\n"
          "  --executor local|slurm where runs go: scree-sim child processes here (default), or Slurm batch\n"
@@ -113,6 +116,8 @@ constexpr NumberFlag kNumberFlags[] = {
     {"--job-memory-floor-bytes", &ServerOptions::job_memory_floor_bytes, 0.0, "a number of bytes >= 0"},
     {"--job-wall-factor", &ServerOptions::job_wall_factor, 0.0, "a factor >= 0"},
     {"--job-wall-floor-s", &ServerOptions::job_wall_floor_s, 0.0, "a number of seconds >= 0"},
+    {"--checkpoint-every-s", &ServerOptions::checkpoint_every_s, 0.0, "a number of simulated seconds >= 0"},
+    {"--checkpoint-every-min", &ServerOptions::checkpoint_every_min, 1e-6, "a number of minutes > 0"},
 };
 
 // The counts and sizes: each an integer in [min, max].

@@ -41,6 +41,10 @@ struct ServerOptions {
   double job_memory_floor_bytes = 1024.0 * (1 << 20);
   double job_wall_factor = 10.0;
   double job_wall_floor_s = 600.0;
+  // Checkpoints of each local run (docs/reliability.md): every checkpoint_every_s simulated
+  // seconds or checkpoint_every_min wall minutes, whichever comes first; 0 s: no checkpoints.
+  double checkpoint_every_s = 0.5;
+  double checkpoint_every_min = 5.0;
   int job_nice = 10;                   // added to each run's nice value: runs yield to HTTP threads
   bool help = false;
 

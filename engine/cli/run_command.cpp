@@ -143,9 +143,14 @@ bool load_start(const RunOptions& o, RunHooks& hooks) {
     if (!o.state_in_path.empty())
       hooks.initial_state = std::make_shared<const SettledState>(read_settled_state_file(o.state_in_path));
     if (!o.resume_path.empty()) {
-      const std::optional<std::string> bytes = read_whole_file(o.resume_path);
-      if (!bytes) throw std::runtime_error("no checkpoint " + o.resume_path);
-      hooks.resume_from = std::make_shared<const RunCheckpoint>(decode_checkpoint(*bytes, o.resume_path));
+      try {
+        const std::optional<std::string> bytes = read_whole_file(o.resume_path);
+        if (!bytes) throw std::runtime_error("no checkpoint " + o.resume_path);
+        hooks.resume_from = std::make_shared<const RunCheckpoint>(decode_checkpoint(*bytes, o.resume_path));
+      } catch (const std::exception& e) {
+        std::cerr << "scree-sim: cannot resume: " << e.what() << "\n";
+        return false;
+      }
     }
     return true;
   } catch (const InvalidInput& e) {

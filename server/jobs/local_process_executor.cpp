@@ -189,11 +189,12 @@ std::string last_lines(const std::string& text, std::size_t max_lines) {
 }
 
 LocalProcessExecutor::LocalProcessExecutor(std::string sim_path, std::filesystem::path work_dir, double kill_grace_s,
-                                           int nice_increment)
+                                           int nice_increment, CheckpointPolicy checkpoints)
     : sim_path_(std::move(sim_path)),
       work_dir_(std::move(work_dir)),
       kill_grace_s_(kill_grace_s),
-      nice_increment_(nice_increment) {
+      nice_increment_(nice_increment),
+      checkpoints_(checkpoints) {
   // Runs of a server that was killed left their directories; one server serves a database, so
   // every run directory there now is stale.
   std::error_code ec;
@@ -203,6 +204,32 @@ LocalProcessExecutor::LocalProcessExecutor(std::string sim_path, std::filesystem
 
 ExecutionOutcome LocalProcessExecutor::run(const ExecutionRequest& request, const ProgressCallback& on_progress,
                                            const StopSignal& stop) {
+  // Only flume runs checkpoint (a repose test is short and has no checkpoint format).
+  const nlohmann::json spec = nlohmann::json::parse(request.spec_json, nullptr, false);
+  const bool flume = !spec.is_object() || spec.value("scenario", std::string("flume")) == "flume";
+  std::filesystem::path checkpoint;
+  if (flume && checkpoints_.every_s > 0.0) {
+    std::error_code ec;
+    std::filesystem::create_directories(work_dir_ / "checkpoints", ec);
+    if (!ec) checkpoint = work_dir_ / "checkpoints" / ("job-" + std::to_string(request.job_id) + ".ckpt");
+  }
+  std::error_code ec;
+  const bool resume = !checkpoint.empty() && std::filesystem::exists(checkpoint, ec);
+  bool refused = false;
+  ExecutionOutcome outcome = run_once(request, on_progress, stop, checkpoint, resume, refused);
+  if (refused) {
+    // A checkpoint of another spec or build: never a silent resume from a wrong state.
+    std::filesystem::remove(checkpoint, ec);
+    outcome = run_once(request, on_progress, stop, checkpoint, false, refused);
+  }
+  if (!checkpoint.empty() && outcome.status != ExecutionStatus::interrupted) std::filesystem::remove(checkpoint, ec);
+  return outcome;
+}
+
+ExecutionOutcome LocalProcessExecutor::run_once(const ExecutionRequest& request, const ProgressCallback& on_progress,
+                                                const StopSignal& stop, const std::filesystem::path& checkpoint,
+                                                bool resume, bool& checkpoint_refused) {
+  checkpoint_refused = false;
   const std::filesystem::path dir = work_dir_ / ("job-" + std::to_string(request.job_id) + "-" +
                                                  std::to_string(::getpid()));
   std::error_code ec;
@@ -221,6 +248,12 @@ ExecutionOutcome LocalProcessExecutor::run(const ExecutionRequest& request, cons
   const std::string threads = std::to_string(request.threads);
   std::vector<std::string> args = {sim_path_, "run", spec_path, "--out", out_path, "--threads", threads,
                                    "--json-progress"};
+  if (!checkpoint.empty()) {
+    args.insert(args.end(), {"--checkpoint", checkpoint.string(), "--checkpoint-every-s",
+                             std::to_string(checkpoints_.every_s), "--checkpoint-every-min",
+                             std::to_string(checkpoints_.every_min)});
+    if (resume) args.insert(args.end(), {"--resume", checkpoint.string()});
+  }
   std::vector<std::string> env = child_environment();
   const std::vector<char*> argv = pointers_to(args), envp = pointers_to(env);
   Pipe out, err;
@@ -254,6 +287,10 @@ ExecutionOutcome LocalProcessExecutor::run(const ExecutionRequest& request, cons
     return failure("scree-sim died of signal " + std::to_string(WTERMSIG(f.status)) + (tail.empty() ? "" : ": " + tail));
   const int code = WIFEXITED(f.status) ? WEXITSTATUS(f.status) : 1;
   if (code == 127) return failure("cannot execute " + sim_path_ + (tail.empty() ? "" : ": " + tail));
+  if (code == 2 && resume && tail.find("cannot resume") != std::string::npos) {
+    checkpoint_refused = true;
+    return failure(tail);
+  }
   if (code == 2) return {ExecutionStatus::invalid, "", tail.empty() ? "invalid job spec" : tail};
   if (code != 0) return failure(tail.empty() ? "scree-sim exited with code " + std::to_string(code) : tail);
   std::ifstream result(out_path);

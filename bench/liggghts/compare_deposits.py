@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""Scree deposits against LIGGGHTS deposits of the same cases: the numbers of docs/validation.md.
+
+  compare_deposits.py --case NAME SPEC SCREE_FINAL.json LIGGGHTS_final.dump [--case ...]
+                      [--markdown]
+
+For each case (the job spec, Scree's final grains from `scree-sim run --final-state-out`, and
+LIGGGHTS's final dump of the same flow from the same settled tank): per curve (all, and each
+species of a mixture) the Wasserstein-1 distance W1 = integral |F_scree(x) - F_liggghts(x)| dx of
+the cumulative mass fractions of each code's own deposit (bench/liggghts/deposit.py), x50 and x95
+of each code, the large-minus-small centroid separation of each code (mixtures: the first species
+minus the second, mass-weighted mean channel x), and the grains that left the channel. Channel x
+as in deposit.py (docs/flume.md). Checks of issue 14: W1(all) <= 0.15 m, |dx50| <= 0.15 m,
+|d separation| <= 0.1 m.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import deposit  # noqa: E402
+
+W1_LIMIT_M, X50_LIMIT_M, SEPARATION_LIMIT_M = 0.15, 0.15, 0.10
+
+
+def scree_grains(path, profile, names):
+    with open(path) as f:
+        state = json.load(f)
+    out = []
+    for p in state["particles"]:
+        if p.get("fixed"):
+            continue
+        m = p.get("density", deposit.DEFAULT_DENSITY) * 4.0 / 3.0 * math.pi * p["r"] ** 3
+        out.append((profile.channel_x(p["x"], p["z"]), m, names[p["species"]]))
+    return out
+
+
+def liggghts_grains(path, profile, spec):
+    names = [s["name"] for s in spec["species"]]
+    density = {k + 1: s.get("density_kg_m3", deposit.DEFAULT_DENSITY) for k, s in enumerate(spec["species"])}
+    with open(path) as f:
+        lines = f.read().splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+    ix = {c: k for k, c in enumerate(lines[start].split()[2:])}
+    out = []
+    for line in lines[start + 1:]:
+        v = line.split()
+        if not v or int(v[ix["type"]]) not in density:
+            continue
+        t = int(v[ix["type"]])
+        r = float(v[ix["radius"]])
+        out.append((profile.channel_x(float(v[ix["x"]]), float(v[ix["z"]])), density[t] * 4.0 / 3.0 * math.pi * r ** 3,
+                    names[t - 1]))
+    return out
+
+
+def subset(grains, name):
+    return [(x, m) for x, m, s in grains if name == "all" or s == name]
+
+
+def centroid(grains):
+    total = sum(m for _, m in grains)
+    return sum(x * m for x, m in grains) / total if total else float("nan")
+
+
+def compare(name, spec_path, scree_path, liggghts_path):
+    with open(spec_path) as f:
+        spec = json.load(f)
+    profile = deposit.Profile(spec.get("flume", {}))
+    names = [s["name"] for s in spec["species"]]
+    s = scree_grains(scree_path, profile, names)
+    g = liggghts_grains(liggghts_path, profile, spec)
+    row = {"case": name, "grains_scree": len(s), "grains_liggghts": len(g), "curves": {}}
+    for curve in ["all"] + (names if len(names) > 1 else []):
+        a, b = subset(s, curve), subset(g, curve)
+        if not a or not b:
+            continue
+        row["curves"][curve] = {"w1_m": deposit.w1(a, b), "x50_scree_m": deposit.quantile(a, 0.5),
+                                "x50_liggghts_m": deposit.quantile(b, 0.5), "x95_scree_m": deposit.quantile(a, 0.95),
+                                "x95_liggghts_m": deposit.quantile(b, 0.95)}
+    if len(names) == 2:
+        row["separation_scree_m"] = centroid(subset(s, names[0])) - centroid(subset(s, names[1]))
+        row["separation_liggghts_m"] = centroid(subset(g, names[0])) - centroid(subset(g, names[1]))
+    a = row["curves"]["all"]
+    row["meets"] = a["w1_m"] <= W1_LIMIT_M and abs(a["x50_scree_m"] - a["x50_liggghts_m"]) <= X50_LIMIT_M and (
+        "separation_scree_m" not in row or abs(row["separation_scree_m"] - row["separation_liggghts_m"]) <= SEPARATION_LIMIT_M)
+    return row
+
+
+def markdown(rows):
+    out = ["| case | grains Scree / LIGGGHTS | W1 all (m) | x50 Scree / LIGGGHTS (m) | x95 Scree / LIGGGHTS (m) "
+           "| W1 large / small (m) | separation Scree / LIGGGHTS (m) | meets |",
+           "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        a = r["curves"]["all"]
+        species = [k for k in r["curves"] if k != "all"]
+        w1s = " / ".join("%.3f" % r["curves"][k]["w1_m"] for k in species) or "–"
+        sep = ("%.3f / %.3f" % (r["separation_scree_m"], r["separation_liggghts_m"])) if "separation_scree_m" in r else "–"
+        out.append("| %s | %d / %d | %.3f | %.3f / %.3f | %.3f / %.3f | %s | %s | %s |" % (
+            r["case"], r["grains_scree"], r["grains_liggghts"], a["w1_m"], a["x50_scree_m"], a["x50_liggghts_m"],
+            a["x95_scree_m"], a["x95_liggghts_m"], w1s, sep, "yes" if r["meets"] else "**no**"))
+    return "\n".join(out)
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--case", nargs=4, action="append", required=True,
+                    metavar=("NAME", "SPEC", "SCREE_FINAL", "LIGGGHTS_DUMP"))
+    ap.add_argument("--markdown", action="store_true", help="a Markdown table instead of JSON")
+    args = ap.parse_args(argv)
+    rows = [compare(*c) for c in args.case]
+    print(markdown(rows) if args.markdown else json.dumps(rows, indent=1))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
