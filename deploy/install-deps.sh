@@ -19,6 +19,7 @@ packages=(
   libgtest-dev libgmock-dev
   curl
   wrk                                # bench/server_runout.sh (a benchmark; no test needs it)
+  jq python3                         # bench/repose-study.sh, bench/validation.sh and bench/liggghts/ (no test needs them)
   chromium                           # headless browser of the web front-end's end-to-end test
   nodejs                             # runs that test (tests/web/e2e.mjs; playwright-core 1.60 wants Node >= 18, as in Debian 12)
 )

@@ -1,5 +1,7 @@
 #include "calibrate/noise_model.hpp"
 
+#include <boost/math/distributions/chi_squared.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -239,10 +241,7 @@ double normal_quantile(double p) {
 
 double chi2_quantile(double dof, double level) {
   if (dof <= 0.0) return 0.0;
-  const double z = normal_quantile(level);
-  const double h = 2.0 / (9.0 * dof);
-  const double t = 1.0 - h + z * std::sqrt(h);
-  return dof * t * t * t;
+  return boost::math::quantile(boost::math::chi_squared_distribution<double>(dof), level);
 }
 
 }  // namespace scree::calibrate

@@ -96,9 +96,8 @@ struct NullCalibration {
 
 NullCalibration calibrate_null(const NoiseModel& noise, const NullModelInput& in);
 
-// Upper quantile of chi-square with `dof` degrees of freedom at level `level` (e.g. 0.95), by the
-// Wilson-Hilferty cube-root approximation (Wilson & Hilferty 1931, PNAS 17:684); accurate to a
-// few per mille for dof >= 3.
+// Upper quantile of chi-square with `dof` degrees of freedom at level `level` (e.g. 0.95), exact
+// (Boost.Math's inverse of the regularised incomplete gamma function; Abramowitz & Stegun 26.4).
 double chi2_quantile(double dof, double level);
 
 // Standard normal quantile (Acklam's rational approximation, relative error < 1.2e-9).

@@ -22,7 +22,8 @@ std::vector<double> scaled(const std::vector<double>& u, const std::vector<doubl
 
 SurfaceFit fit_response_surface(const std::vector<std::vector<double>>& design, const Eigen::MatrixXd& means,
                                 const std::vector<double>& lo, const std::vector<double>& hi,
-                                const Eigen::VectorXd& measured, const NoiseModel& noise, double delta_chi2) {
+                                const Eigen::VectorXd& measured, const NoiseModel& noise, double delta_chi2,
+                                std::size_t misfit_dof) {
   const std::size_t d = lo.size();
   const Eigen::Index terms = d == 1 ? 3 : 6;
   Eigen::MatrixXd x(static_cast<Eigen::Index>(design.size()), terms);
@@ -58,6 +59,14 @@ SurfaceFit fit_response_surface(const std::vector<std::vector<double>>& design, 
   fit.optimum.push_back(unscale(-1.0 + 2.0 * best / (grid1 - 1), 0));
   if (d == 2) fit.optimum.push_back(unscale(best_u2[best], 1));
   fit.at_edge = best == 0 || best == grid1 - 1;
+  // A model that cannot fit within the noise (chi2_min well above its degrees of freedom) would
+  // get an interval as narrow as if it fitted: the noise is scaled by the Birge ratio instead,
+  // Delta -> Delta chi2_min / dof (Birge 1932, Phys. Rev. 40:207; the PDG's scale factor,
+  // Review of Particle Physics, Introduction sec. 5.2.2).
+  if (misfit_dof > 0 && fit.chi2_min > static_cast<double>(misfit_dof)) {
+    fit.interval_scale = std::sqrt(fit.chi2_min / static_cast<double>(misfit_dof));
+    delta_chi2 *= fit.chi2_min / static_cast<double>(misfit_dof);
+  }
   int a_lo = best, a_hi = best;
   while (a_lo > 0 && profile[a_lo - 1] <= fit.chi2_min + delta_chi2) --a_lo;
   while (a_hi < grid1 - 1 && profile[a_hi + 1] <= fit.chi2_min + delta_chi2) ++a_hi;

@@ -322,7 +322,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
   // passes: the first variable's range is widened once when the optimum sits at an edge of it.
   const auto fit_on_design = [&](const std::vector<const Candidate*>& design_candidates, std::vector<double> lo,
                                  std::vector<double> hi, const std::vector<std::size_t>& levels, const JobSpec& start,
-                                 double interval_delta) {
+                                 double interval_delta, std::size_t misfit_dof = 0) {
     SurfaceFit fit;
     for (int pass = 0; pass < 2; ++pass) {
       std::vector<std::vector<double>> design;
@@ -350,7 +350,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
                                            runs.begin() + static_cast<std::ptrdiff_t>((i + 1) * rep.seeds.size()));
         means.row(static_cast<Eigen::Index>(i)) = observe_all(layout, r).colwise().mean();
       }
-      fit = fit_response_surface(design, means, lo, hi, rep.measured, noise, interval_delta);  // d <= 2 by construction
+      fit = fit_response_surface(design, means, lo, hi, rep.measured, noise, interval_delta, misfit_dof);  // d <= 2
       const Candidate& c0 = *design_candidates[0];
       const bool upper_edge = std::abs(fit.optimum[0] - hi[0]) < 1e-12 * std::max(1.0, std::abs(hi[0]));
       const bool lower_edge = std::abs(fit.optimum[0] - lo[0]) < 1e-12 * std::max(1.0, std::abs(lo[0]));
@@ -420,9 +420,9 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
     for (const Parameter* p : vars) design_candidates.push_back(p->candidate);
     if (similar) design_candidates.push_back(similar->candidate);
 
-    // The profile interval's Delta chi2: 3.84 (chi2_1) for a known C; under the estimated C the
+    // The profile interval's Delta chi2: the chi2_1 quantile at the level (3.84 at 95 %) for a known C; under the estimated C the
     // calibrated null's level quantile of the effect's one-parameter statistic.
-    double interval_delta = 3.84;
+    double interval_delta = chi2_quantile(1.0, options.level);
     if (sel.calibrated_null)
       for (std::size_t k = 0; k < missing.size(); ++k)
         if (&missing[k] == vars[0]) interval_delta = in.null.interval_delta[k];
@@ -475,10 +475,14 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
   const auto refine_existing = [&](std::size_t k, double change, JobSpec& spec) {
     const Candidate& c = *existing[k].candidate;
     const double v0 = existing[k].base_value;
-    const double half = std::max(0.6 * std::abs(change), 0.5 * c.probe_step);
-    const std::vector<double> lo = {std::max(c.min_value, v0 + change - half)};
-    const std::vector<double> hi = {std::min(c.max_value, v0 + change + half)};
-    const SurfaceFit fit = fit_on_design({&c}, lo, hi, {options.design_levels}, spec, 3.84);
+    // From the base value to 2.5x the linear estimate: a response that saturates (or a censored
+    // observable) makes the linear estimate short, and the base value anchors the surface.
+    const double reach = std::max(2.5 * std::abs(change), c.probe_step);
+    const double direction = change < 0.0 ? -1.0 : 1.0;
+    const std::vector<double> lo = {std::max(c.min_value, std::min(v0, v0 + direction * reach))};
+    const std::vector<double> hi = {std::min(c.max_value, std::max(v0, v0 + direction * reach))};
+    const SurfaceFit fit = fit_on_design({&c}, lo, hi, {options.design_levels}, spec, chi2_quantile(1.0, options.level),
+                                           static_cast<std::size_t>(n) - 1);
     c.set(spec, base, fit.optimum[0]);
     auto cp = std::find_if(rep.calibrated.begin(), rep.calibrated.end(), [&](const CalibratedParameter& p) { return p.id == c.id; });
     if (cp == rep.calibrated.end()) {

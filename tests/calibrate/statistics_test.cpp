@@ -42,9 +42,10 @@ TEST(Observables, RunsThatLostTheirGrainsAreCensoredNotErrors) {
 
 TEST(Chi2Quantile, MatchesTables) {
   // Abramowitz & Stegun table 26.8.
-  EXPECT_NEAR(chi2_quantile(10, 0.95), 18.307, 0.02);
-  EXPECT_NEAR(chi2_quantile(17, 0.95), 27.587, 0.02);
-  EXPECT_NEAR(chi2_quantile(30, 0.99), 50.892, 0.05);
+  EXPECT_NEAR(chi2_quantile(1, 0.95), 3.841, 0.001);  // Wilson-Hilferty gave 3.747
+  EXPECT_NEAR(chi2_quantile(10, 0.95), 18.307, 0.001);
+  EXPECT_NEAR(chi2_quantile(17, 0.95), 27.587, 0.001);
+  EXPECT_NEAR(chi2_quantile(30, 0.99), 50.892, 0.001);
   EXPECT_NEAR(normal_quantile(0.975), 1.959964, 1e-6);
 }
 
