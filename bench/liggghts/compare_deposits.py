@@ -9,7 +9,8 @@ LIGGGHTS's final dump of the same flow from the same settled tank): per curve (a
 species of a mixture) the Wasserstein-1 distance W1 = integral |F_scree(x) - F_liggghts(x)| dx of
 the cumulative mass fractions of each code's own deposit (bench/liggghts/deposit.py), x50 and x95
 of each code, the large-minus-small centroid separation of each code (mixtures: the first species
-minus the second, mass-weighted mean channel x), and the grains that left the channel. Channel x
+minus the second, mass-weighted mean channel x), and the grains that left the channel. The reference may also be a Scree final state (.json):
+a run with contact.preset liggghts-3.8 standing in for LIGGGHTS. Channel x
 as in deposit.py (docs/flume.md). Checks of issue 14: W1(all) <= 0.15 m, |dx50| <= 0.15 m,
 |d separation| <= 0.1 m.
 """
@@ -71,7 +72,10 @@ def compare(name, spec_path, scree_path, liggghts_path):
     profile = deposit.Profile(spec.get("flume", {}))
     names = [s["name"] for s in spec["species"]]
     s = scree_grains(scree_path, profile, names)
-    g = liggghts_grains(liggghts_path, profile, spec)
+    # The reference: a LIGGGHTS dump, or a Scree final state (a liggghts-3.8 preset run standing in
+    # for LIGGGHTS where no LIGGGHTS run exists; say so in the case's name).
+    g = scree_grains(liggghts_path, profile, names) if liggghts_path.endswith(".json") else \
+        liggghts_grains(liggghts_path, profile, spec)
     row = {"case": name, "grains_scree": len(s), "grains_liggghts": len(g), "curves": {}}
     for curve in ["all"] + (names if len(names) > 1 else []):
         a, b = subset(s, curve), subset(g, curve)

@@ -33,7 +33,9 @@ TEST(Observables, RunsThatLostTheirGrainsAreCensoredNotErrors) {
   const Eigen::VectorXd y = observe(layout, small_only);
   for (std::size_t i = 0; i < layout.size(); ++i) {
     EXPECT_TRUE(std::isfinite(y[static_cast<Eigen::Index>(i)])) << layout.names[i];
-    if (layout.names[i].find("_large_") != std::string::npos) EXPECT_DOUBLE_EQ(y[static_cast<Eigen::Index>(i)], 2.0);
+    if (layout.names[i].find("_large_") != std::string::npos) {
+      EXPECT_DOUBLE_EQ(y[static_cast<Eigen::Index>(i)], 2.0) << layout.names[i];
+    }
   }
   EXPECT_DOUBLE_EQ(y[2], 2.0);  // x50 of all: only 40 % of the released mass stayed, censored
   EXPECT_LE(y[7], 1.0);         // x50 of the small grains: within the first metre
