@@ -354,14 +354,10 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
       const Candidate& c0 = *design_candidates[0];
       const bool upper_edge = std::abs(fit.optimum[0] - hi[0]) < 1e-12 * std::max(1.0, std::abs(hi[0]));
       const bool lower_edge = std::abs(fit.optimum[0] - lo[0]) < 1e-12 * std::max(1.0, std::abs(lo[0]));
-      // An interval that reaches the box's edge is cut by the design, not by the data: widen too.
-      const double tol = 1e-9 * std::max(1.0, hi[0] - lo[0]);
-      const bool cut_high = fit.interval_hi >= hi[0] - tol, cut_low = fit.interval_lo <= lo[0] + tol;
-      if (pass == 0 && (fit.at_edge || cut_high || cut_low) &&
-          (((upper_edge || cut_high) && hi[0] < c0.max_value) || ((lower_edge || cut_low) && lo[0] > c0.min_value))) {
+      if (pass == 0 && fit.at_edge && ((upper_edge && hi[0] < c0.max_value) || (lower_edge && lo[0] > c0.min_value))) {
         const double width = hi[0] - lo[0];
-        if ((upper_edge || cut_high) && hi[0] < c0.max_value) hi[0] = std::min(c0.max_value, hi[0] + width);
-        if ((lower_edge || cut_low) && lo[0] > c0.min_value) lo[0] = std::max(c0.min_value, lo[0] - width);
+        if (upper_edge) hi[0] = std::min(c0.max_value, hi[0] + width);
+        else lo[0] = std::max(c0.min_value, lo[0] - width);
         continue;
       }
       break;

@@ -208,7 +208,9 @@ TEST(CrashSafety, KilledAtRandomMomentsHundredsOfTimesNoAcceptedJobIsLostOrDupli
   EXPECT_EQ(integrity(old_db), "ok");
   // Runs killed with the server leave no working directories behind once it is restarted.
   std::size_t stale = 0;
-  for (const auto& entry : fs::directory_iterator(fs::path(db.string() + ".work"))) stale += entry.is_directory();
+  // (DB.work/checkpoints/ is not a run directory: it keeps the checkpoints runs resume from.)
+  for (const auto& entry : fs::directory_iterator(fs::path(db.string() + ".work")))
+    stale += entry.is_directory() && entry.path().filename() != "checkpoints";
   EXPECT_EQ(stale, 0u);
   std::cout << kills << " kills (" << migration_kills << " during migrations), " << ledger.accepted.size()
             << " accepted submissions\n";
