@@ -1,6 +1,7 @@
 // The contact loops of Simulation: per pair (in parallel, each pair writes only its own slots),
 // then a per-particle gather in a fixed order, so results are bitwise identical for any number
 // of threads. Sub-models run in a fixed order: geometry -> normal -> tangential -> rolling.
+#include <algorithm>
 #include <cmath>
 
 #include "contact/cohesion_sjkr.hpp"
@@ -51,8 +52,17 @@ void Simulation::pair_forces(double history_dt) {
   // Each thread takes the pairs of one contiguous range of owners: every pair's result depends
   // only on its own inputs, and each owner's sum is taken by one thread in pair order, starting
   // from gravity (and drag) as the gather did before, so no result depends on the split.
-  parallel_region(use_team(np, settings_.parallel_min_items), [&](std::size_t thread, std::size_t threads) {
-    const std::size_t first_owner = nm * thread / threads, end_owner = nm * (thread + 1) / threads;
+  // The owner ranges hold equal shares of the listed pairs, not of the owners: grains in the dense
+  // tank own many pairs, grains in flight few (an even split by owners left one thread waiting).
+  auto owner_at_pair_share = [&](std::size_t share, std::size_t shares) -> std::size_t {
+    if (share == 0) return 0;
+    if (share == shares) return nm;
+    const std::size_t pair = np * share / shares;
+    return static_cast<std::size_t>(std::lower_bound(owner_start, owner_start + nm, pair) - owner_start);
+  };
+  parallel_region(use_team(np, 2 * settings_.parallel_min_items), [&](std::size_t thread, std::size_t threads) {
+    const std::size_t first_owner = owner_at_pair_share(thread, threads);
+    const std::size_t end_owner = owner_at_pair_share(thread + 1, threads);
     for (std::size_t i = first_owner; i < end_owner; ++i) {
       Vec3 force = m[i] * g;
       // Drag with the same predicted velocity as the dashpots (see simulation.hpp).

@@ -46,9 +46,12 @@ struct SimulationSettings {
   HistoryFrame history_frame = HistoryFrame::rotate;
   Integrator integrator = Integrator::synchronized_verlet;
   AirDrag air_drag;  // quadratic drag in still air; off (density 0) by default
-  // Loops over fewer items run on the calling thread: below this an OpenMP fork/join costs more
-  // than the work. Results never depend on it (every item is computed independently).
-  std::size_t parallel_min_items = 2048;
+  // Loops over fewer items (particles; listed pairs: twice this) run on the calling thread: below
+  // this an OpenMP fork/join costs more than the work. Results never depend on it (every item is
+  // computed independently). Waking a sleeping thread (OMP_WAIT_POLICY=passive, as the server runs
+  // jobs) cost ~70 us per parallel region on the 2-vCPU VM of docs/performance.md ("Round 5"),
+  // the work of ~5 000 pairs: with 2048 the 336-grain paper case ran 1.6x slower on 2 threads.
+  std::size_t parallel_min_items = 8192;
 
   FieldErrors validate() const;
 };

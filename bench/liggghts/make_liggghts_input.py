@@ -58,6 +58,15 @@ DEFAULT_CONTACT = {
 }
 DEFAULT_END_TIME_S = 10.0
 DEFAULT_GATE_OPEN_TIME_S = 0.0
+DEFAULT_OUTPUT_INTERVAL_S = 0.05
+DEFAULT_SETTLE_MAX_TIME_S = 3.0
+# run.settle_at_rest and run.at_rest of engine/spec/job_spec.hpp (AtRestSpec).
+DEFAULT_SETTLE_AT_REST = {"rule": "speed_quantile", "max_speed_m_s": 0.01, "quantile": 0.99, "cap_speed_m_s": 0.0,
+                          "hold_s": 0.1, "min_time_s": 0.0}
+DEFAULT_AT_REST = {"rule": "speed_quantile", "max_speed_m_s": 0.01, "quantile": 0.99, "cap_speed_m_s": 0.1,
+                   "hold_s": 0.2, "min_time_s": 0.5}
+# Simulated time between Scree's at-rest checks while settling (engine/scenario/run_flume_job.cpp).
+SETTLE_CHECK_INTERVAL_S = 0.02
 
 
 def contact_of(spec):
@@ -127,6 +136,45 @@ def pair_value(contact, species_count, key):
     return value
 
 
+def rest_rule(spec, key, default):
+    rule = dict(default)
+    rule.update(spec.get("run", {}).get(key, {}))
+    if rule["rule"] == "max_speed":
+        rule["quantile"], rule["cap_speed_m_s"] = 1.0, 0.0
+    return rule
+
+
+def rest_loop(add, name, rule, check_s, max_time_s, dt):
+    """LIGGGHTS commands that run `name` in chunks of check_s until Scree's rest rule holds
+    (observables/rest_detector.cpp): at each check the ceil(q n)-th smallest grain speed is below
+    max_speed (i.e. at most n - ceil(q n) grains are at or above it) and, with a cap, the fastest
+    grain below the cap; held for hold_s (consecutive checks) and not before min_time_s; or until
+    max_time_s."""
+    # Scree advances to each check time in whole steps, the last one reaching or passing it.
+    chunk = max(1, int(math.ceil(check_s / dt - 1e-9)))
+    chunks = int(math.ceil(max_time_s / check_s - 1e-9))
+    hold_checks = int(math.floor(rule["hold_s"] / check_s + 1e-9)) + 1
+    min_checks = int(math.ceil(rule["min_time_s"] / check_s - 1e-9))
+    cap = rule["cap_speed_m_s"]
+    add("variable %s_still equal 0" % name)
+    add("variable %s_k loop %d" % (name, chunks))
+    add("label %s_loop" % name)
+    add("run %d" % chunk)
+    add("variable %s_allowed equal $(v_moving-ceil(%s*v_moving-1e-9))" % (name, num(rule["quantile"])))
+    test = "${nfast} <= ${%s_allowed}" % name
+    if cap > 0:
+        test += " && ${vm} < %s" % num(cap)
+    add("if \"%s\" then \"variable %s_still equal $(v_%s_still+1)\" else \"variable %s_still equal 0\"" %
+        (test, name, name, name))
+    add("if \"${%s_still} >= %d && ${%s_k} >= %d\" then \"jump SELF %s_done\"" %
+        (name, hold_checks, name, min_checks, name))
+    add("next %s_k" % name)
+    add("jump SELF %s_loop" % name)
+    add("label %s_done" % name)
+    add("print \"%s ended at step $(step) with vmax ${vm}, ${nfast} grains at or above %s m/s\"" %
+        (name, num(rule["max_speed_m_s"])))
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("spec", help="Scree job spec (JSON)")
@@ -146,6 +194,11 @@ def main(argv):
                          "checked every --check-every seconds and not before --min-time; --flow-time stays the limit")
     ap.add_argument("--check-every", type=float, default=0.1, help="interval of the --until-rest check (s)")
     ap.add_argument("--min-time", type=float, default=1.0, help="no --until-rest stop before this flow time (s)")
+    ap.add_argument("--whole-run", action="store_true",
+                    help="the state is the unsettled fill (scree-sim run with run.settle_max_time_s = 0): settle "
+                         "behind the gate until Scree's run.settle_at_rest rule holds (or settle_max_time_s), zero "
+                         "the velocities, remove the gate, flow until run.at_rest holds (or end_time_s), as "
+                         "scree-sim run does (time to solution: bench/paper-time-to-solution)")
     ap.add_argument("--no-bed-mesh", action="store_true",
                     help="leave out the bed walls under the base spheres (Scree keeps them as a safety net that "
                          "grains do not reach through a close-packed base; in LIGGGHTS every frozen base sphere "
@@ -180,6 +233,9 @@ def main(argv):
         if p["material"] >= species_count:
             sys.exit("grain with material %d: the state does not belong to this spec" % p["material"])
     walls = [w for w in state["walls"] if not w.get("gate", False)]
+    gate_walls = [w for w in state["walls"] if w.get("gate", False)] if args.whole_run else []
+    if args.whole_run and not gate_walls:
+        sys.exit("%s: --whole-run needs the state's gate wall (a state written before the gate opened)" % args.state)
     if args.no_bed_mesh and fixed:
         walls = [w for w in walls if w["material"] != species_count]
     if len(state["materials"]) != n_types:
@@ -212,6 +268,15 @@ def main(argv):
         name = "mesh_type%d" % t
         write_stl(os.path.join(args.out_dir, name + ".stl"), name, [w for w in walls if w["material"] + 1 == t])
         mesh_ids.append((name, t))
+    gate_x = None
+    if gate_walls:
+        # LIGGGHTS 3.8 takes one mesh wall fix only; the gate (a vertical plane across the tank's
+        # outlet) becomes a primitive plane in a fix of its own, removed when the gate opens. The
+        # plane is infinite, but only grains in the tank, behind it, ever reach it.
+        xs = {v[0] for w in gate_walls for v in w["vertices"]}
+        if max(xs) - min(xs) > 1e-9:
+            sys.exit("--whole-run: the gate is not a plane x = const")
+        gate_x = min(xs)
 
     materials = state["materials"]
     g = state.get("gravity_m_s2", [0.0, 0.0, -9.81])
@@ -267,6 +332,9 @@ def main(argv):
     # wall/gran: model pairs, then the wall style and its arguments, then the model keywords.
     add("fix walls flow wall/gran %s mesh n_meshes %d meshes %s%s" %
         (model, len(mesh_ids), " ".join(name for name, _ in mesh_ids), model_keywords))
+    if gate_x is not None:
+        # The gate in a wall fix of its own, so removing it keeps the other walls' contact histories.
+        add("fix gate flow wall/gran %s primitive type %d xplane %s%s" % (model, wall_type, num(gate_x), model_keywords))
     add("fix frozen base freeze")
     add("fix integrate flow nve/sphere")
     if args.check_timestep:
@@ -276,11 +344,34 @@ def main(argv):
     add("variable moving equal count(flow)")
     add("variable speed atom sqrt(vx*vx+vy*vy+vz*vz)")
     add("compute vmax flow reduce max v_speed")
-    add("thermo_style custom step atoms v_moving ke c_rke c_vmax")
+    if args.whole_run:
+        add("variable fast atom v_speed>=%s" % num(rest_rule(spec, "at_rest", DEFAULT_AT_REST)["max_speed_m_s"]))
+        add("compute nfast flow reduce sum v_fast")
+        add("variable nfast equal c_nfast")
+        add("variable vm equal c_vmax")
+    add("thermo_style custom step atoms v_moving ke c_rke c_vmax%s" % (" c_nfast" if args.whole_run else ""))
     add("thermo %d" % thermo)
     add("thermo_modify lost ignore norm no")
     add("")
-    if args.until_rest is None:
+    if args.whole_run:
+        run_spec = spec.get("run", {})
+        settle_rule = rest_rule(spec, "settle_at_rest", DEFAULT_SETTLE_AT_REST)
+        flow_rule = rest_rule(spec, "at_rest", DEFAULT_AT_REST)
+        if settle_rule["max_speed_m_s"] != flow_rule["max_speed_m_s"]:
+            sys.exit("--whole-run: settle_at_rest and at_rest with different max_speed_m_s are not written")
+        if gate_open > 0:
+            sys.exit("--whole-run: gate_open_time_s > 0 is not written")
+        add("# 1. settle behind the gate (Scree: run.settle_at_rest, checked every %s s)" % num(SETTLE_CHECK_INTERVAL_S))
+        rest_loop(add, "settle", settle_rule, SETTLE_CHECK_INTERVAL_S,
+                  run_spec.get("settle_max_time_s", DEFAULT_SETTLE_MAX_TIME_S), dt)
+        add("# 2. velocities zeroed, the gate removed, the flow until run.at_rest (checked every output interval)")
+        # (LIGGGHTS 3.8's set has no omega keyword: the settled grains keep their small spins, where
+        # Scree zeroes those too.)
+        add("velocity flow set 0.0 0.0 0.0")
+        add("unfix gate")
+        add("reset_timestep 0")
+        rest_loop(add, "flow", flow_rule, run_spec.get("output_interval_s", DEFAULT_OUTPUT_INTERVAL_S), flow_time, dt)
+    elif args.until_rest is None:
         add("run %d" % steps)
     else:
         # Chunks of --check-every; thermo prints at the end of every run, so c_vmax is current there.
