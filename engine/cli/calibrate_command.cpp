@@ -10,6 +10,10 @@
 #include "calibrate/report_markdown.hpp"
 #include "calibrate/standin_model.hpp"
 #include "calibrate/workflow.hpp"
+#include "cli/run_command.hpp"
+#include "cli/spec_file.hpp"
+#include "core/comma_list.hpp"
+#include "core/durable_file.hpp"
 #include "core/field_error.hpp"
 #include "spec/job_spec_json.hpp"
 
@@ -24,11 +28,9 @@ const char* const kCalibrateUsage =
 
 namespace {
 
-constexpr int kOk = 0, kFailed = 1, kInvalid = 2;
-
 int usage(const std::string& message) {
   std::cerr << "scree-sim calibrate: " << message << "\n\nusage:\n" << kCalibrateUsage;
-  return kInvalid;
+  return kExitInvalid;
 }
 
 std::optional<nlohmann::json> read_json(const std::string& path) {
@@ -45,51 +47,26 @@ std::optional<nlohmann::json> read_json(const std::string& path) {
   }
 }
 
-void print_errors(const std::string& path, const FieldErrors& errors) {
-  std::cerr << path << ": invalid (" << errors.size() << " problem" << (errors.size() == 1 ? "" : "s") << "):\n";
-  for (const FieldError& e : errors) std::cerr << "  " << (e.pointer.empty() ? "(document)" : e.pointer) << ": " << e.message << "\n";
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-bool write_file(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) return false;
-    out << text;
-    if (!out) return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  return !ec;
-}
-
-}  // namespace
-
-int calibrate_command(const std::vector<std::string>& args) {
+struct CalibrateOptions {
   std::string experiment_path, base_path, out_path, simulator_name = "dem";
-  calibrate::WorkflowOptions options;
+  calibrate::WorkflowOptions workflow;
+};
+
+// Fills `o` from the arguments; returns an error message, empty when they are fine.
+std::string parse_calibrate_options(const std::vector<std::string>& args, CalibrateOptions& o) {
   std::ostringstream command;
   command << "scree-sim calibrate";
   for (const std::string& a : args) command << " " << a;
-  options.command = command.str();
+  o.workflow.command = command.str();
   for (std::size_t a = 0; a < args.size(); ++a) {
     const std::string& arg = args[a];
-    if (a + 1 >= args.size()) return usage(arg + " needs a value");
+    if (a + 1 >= args.size()) return arg + " needs a value";
     const std::string& v = args[++a];
-    if (arg == "--experiment") experiment_path = v;
-    else if (arg == "--base") base_path = v;
-    else if (arg == "--out") out_path = v;
-    else if (arg == "--candidates") options.candidates = split(v);
-    else if (arg == "--simulator") simulator_name = v;
+    if (arg == "--experiment") o.experiment_path = v;
+    else if (arg == "--base") o.base_path = v;
+    else if (arg == "--out") o.out_path = v;
+    else if (arg == "--candidates") o.workflow.candidates = split_comma_list(v);
+    else if (arg == "--simulator") o.simulator_name = v;
     else if (arg == "--threads" || arg == "--seeds") {
       int n = 0;
       try {
@@ -97,57 +74,73 @@ int calibrate_command(const std::vector<std::string>& args) {
       } catch (...) {
         n = 0;
       }
-      if (n <= 0 || (arg == "--seeds" && n < 2)) return usage(arg + " needs a positive integer" + (arg == "--seeds" ? " >= 2" : ""));
-      if (arg == "--threads") options.threads = n;
-      else options.seeds = static_cast<std::size_t>(n);
+      if (n <= 0 || (arg == "--seeds" && n < 2)) return arg + " needs a positive integer" + (arg == "--seeds" ? " >= 2" : "");
+      if (arg == "--threads") o.workflow.threads = n;
+      else o.workflow.seeds = static_cast<std::size_t>(n);
     } else {
-      return usage("unknown option '" + arg + "'");
+      return "unknown option '" + arg + "'";
     }
   }
-  if (experiment_path.empty() || base_path.empty() || out_path.empty())
-    return usage("--experiment, --base and --out are required");
-  if (simulator_name != "dem" && simulator_name != "standin") return usage("--simulator must be 'dem' or 'standin'");
+  if (o.experiment_path.empty() || o.base_path.empty() || o.out_path.empty())
+    return "--experiment, --base and --out are required";
+  if (o.simulator_name != "dem" && o.simulator_name != "standin") return "--simulator must be 'dem' or 'standin'";
+  return {};
+}
 
-  const auto exp_doc = read_json(experiment_path);
-  const auto base_doc = read_json(base_path);
-  if (!exp_doc || !base_doc) return kInvalid;
+// REPORT.json, REPORT.md next to it and the Markdown's figures, each written whole or not at
+// all; returns the Markdown's path, nullopt (the reason on stderr) when one cannot be written.
+std::optional<std::filesystem::path> write_report(const calibrate::CalibrationReport& report,
+                                                  const std::string& out_path) {
+  const std::filesystem::path out(out_path);
+  const calibrate::MarkdownReport md = calibrate::render_markdown(report, out.stem().string());
+  std::filesystem::path md_path = out;
+  md_path.replace_extension(".md");
+  try {
+    write_file_durably(out.string(), calibrate::to_json(report).dump(2) + "\n");
+    write_file_durably(md_path.string(), md.markdown);
+    for (const auto& [name, text] : md.files) write_file_durably((out.parent_path() / name).string(), text);
+  } catch (const std::exception& e) {
+    std::cerr << "scree-sim calibrate: cannot write the report next to " << out_path << ": " << e.what() << "\n";
+    return std::nullopt;
+  }
+  return md_path;
+}
+
+}  // namespace
+
+int calibrate_command(const std::vector<std::string>& args) {
+  CalibrateOptions o;
+  if (const std::string error = parse_calibrate_options(args, o); !error.empty()) return usage(error);
+  const auto exp_doc = read_json(o.experiment_path);
+  const auto base_doc = read_json(o.base_path);
+  if (!exp_doc || !base_doc) return kExitInvalid;
   const calibrate::ExperimentParse experiment = calibrate::parse_experiment(*exp_doc);
   if (!experiment.experiment) {
-    print_errors(experiment_path, experiment.errors);
-    return kInvalid;
+    print_problems(o.experiment_path, "invalid", experiment.errors);
+    return kExitInvalid;
   }
   const ParseResult base = parse_job_spec(*base_doc);
   if (!base.spec) {
-    print_errors(base_path, base.errors);
-    return kInvalid;
+    print_problems(o.base_path, "invalid", base.errors);
+    return kExitInvalid;
   }
   calibrate::CalibrationReport report;
   try {
-    const calibrate::Simulator sim = simulator_name == "dem" ? calibrate::dem_simulator() : calibrate::standin_simulator();
-    report = calibrate::run_calibration(*experiment.experiment, *base.spec, sim, options);
+    const calibrate::Simulator sim = o.simulator_name == "dem" ? calibrate::dem_simulator() : calibrate::standin_simulator();
+    report = calibrate::run_calibration(*experiment.experiment, *base.spec, sim, o.workflow);
   } catch (const InvalidInput& e) {
     std::cerr << "scree-sim calibrate: invalid input: " << e.what() << "\n";
-    return kInvalid;
+    return kExitInvalid;
   } catch (const std::exception& e) {
     std::cerr << "scree-sim calibrate: failed: " << e.what() << "\n";
-    return kFailed;
+    return kExitFailed;
   }
-  const std::filesystem::path out(out_path);
-  const std::string stem = out.stem().string();
-  const calibrate::MarkdownReport md = calibrate::render_markdown(report, stem);
-  bool ok = write_file(out, calibrate::to_json(report).dump(2) + "\n");
-  std::filesystem::path md_path = out;
-  md_path.replace_extension(".md");
-  ok = ok && write_file(md_path, md.markdown);
-  for (const auto& [name, text] : md.files) ok = ok && write_file(out.parent_path() / name, text);
-  if (!ok) {
-    std::cerr << "scree-sim calibrate: cannot write the report next to " << out_path << "\n";
-    return kFailed;
-  }
+  const std::optional<std::filesystem::path> md_path = write_report(report, o.out_path);
+  if (!md_path) return kExitFailed;
   std::cout << "verdict: " << calibrate::to_string(report.kind);
   for (const std::string& e : report.effects) std::cout << " " << e;
-  std::cout << " (" << report.simulations << " simulations); report: " << out_path << ", " << md_path.string() << "\n";
-  return kOk;
+  std::cout << " (" << report.simulations << " simulations); report: " << o.out_path << ", " << md_path->string() << "\n";
+  return kExitOk;
 }
 
 }  // namespace scree::cli

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 namespace scree {
@@ -37,6 +38,14 @@ std::string progress_json(const RunProgress& p) {
                         {"moving_particles", p.moving_particles},
                         {"kinetic_energy_mean_j", p.kinetic_energy_mean_j}}
       .dump();
+}
+
+std::function<bool(const RunProgress&)> progress_printer(ProgressLine& line, bool human, bool json) {
+  return [&line, human, json](const RunProgress& p) {
+    if (human) line.show(p);
+    if (json) std::cout << progress_json(p) << std::endl;
+    return true;
+  };
 }
 
 }  // namespace scree

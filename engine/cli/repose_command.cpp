@@ -5,25 +5,18 @@
 #include <string>
 
 #include "cli/progress_line.hpp"
+#include "cli/spec_file.hpp"
 #include "core/durable_file.hpp"
 #include "repose/run_repose_job.hpp"
 
 namespace scree::cli {
 
 int run_repose_command(const JobSpec& spec, const ScenarioRunArgs& args) {
-  constexpr int kExitOk = 0, kExitFailed = 1, kExitInvalid = 2;
   ProgressLine line(std::cerr);
   try {
     repose::ReposeRunOptions options;
     options.threads = args.threads;
-    if (args.progress || args.json_progress) {
-      options.progress_interval_wall_s = args.json_progress ? 1.0 : 0.5;
-      options.on_progress = [&line, &args](const RunProgress& p) {
-        if (args.progress) line.show(p);
-        if (args.json_progress) std::cout << progress_json(p) << std::endl;
-        return true;
-      };
-    }
+    attach_progress(options, line, args.progress, args.json_progress);
     const repose::ReposeResult result = repose::run_repose_job(spec, options);
     if (args.progress) line.finish();
     // Written whole or not at all: a reader never sees a partial result.
@@ -38,7 +31,7 @@ int run_repose_command(const JobSpec& spec, const ScenarioRunArgs& args) {
   } catch (const InvalidInput& e) {
     if (args.progress) line.finish();
     std::cerr << args.job_path << ": invalid job spec:\n";
-    for (const FieldError& fe : e.errors()) std::cerr << "  " << fe.pointer << ": " << fe.message << "\n";
+    print_field_errors(e.errors());
     return kExitInvalid;
   } catch (const std::exception& e) {
     if (args.progress) line.finish();

@@ -1,13 +1,12 @@
 #include "cli/run_command.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include "cli/progress_line.hpp"
+#include "cli/spec_file.hpp"
 #include "core/durable_file.hpp"
 #include "scenario/run_flume_job.hpp"
 #include "scenario/vtk_writer.hpp"
@@ -38,8 +37,6 @@ const char* const kRunUsage =
     "  --no-tank-cache   settle the tank in this run, whatever the cache holds\n";
 
 namespace {
-
-constexpr int kExitOk = 0, kExitFailed = 1, kExitInvalid = 2;
 
 struct RunOptions {
   std::string job_path, out_path, vtk_dir, state_out_path, state_in_path, final_state_path;
@@ -119,24 +116,6 @@ std::string parse_run_options(const std::vector<std::string>& args, RunOptions& 
   return {};
 }
 
-std::optional<JobSpec> load_spec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    std::cerr << "scree-sim: cannot read " << path << "\n";
-    return std::nullopt;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  ParseResult parsed = parse_job_spec_text(text.str());
-  if (!parsed.spec) {
-    std::cerr << path << ": invalid job spec (" << parsed.errors.size() << " problem"
-              << (parsed.errors.size() == 1 ? "" : "s") << "):\n";
-    for (const FieldError& e : parsed.errors)
-      std::cerr << "  " << (e.pointer.empty() ? "(document)" : e.pointer) << ": " << e.message << "\n";
-  }
-  return parsed.spec;
-}
-
 // The inputs a run starts from (a state file, a checkpoint); prints what is wrong and returns false.
 bool load_start(const RunOptions& o, RunHooks& hooks) {
   try {
@@ -155,7 +134,7 @@ bool load_start(const RunOptions& o, RunHooks& hooks) {
     return true;
   } catch (const InvalidInput& e) {
     std::cerr << o.state_in_path << ": invalid settled state:\n";
-    for (const FieldError& fe : e.errors()) std::cerr << "  " << fe.pointer << ": " << fe.message << "\n";
+    print_field_errors(e.errors());
   } catch (const std::exception& e) {
     std::cerr << "scree-sim: " << e.what() << "\n";
   }
@@ -169,14 +148,7 @@ void set_up_outputs(const RunOptions& o, const JobSpec& spec, RunHooks& hooks, P
     hooks.on_settled = [path = o.state_out_path](const FlumeScenario& sc) {
       write_settled_state_file(path, capture_settled_state(sc));
     };
-  if (o.progress || o.json_progress) {
-    hooks.progress_interval_wall_s = o.json_progress ? 1.0 : 0.5;
-    hooks.on_progress = [&line, progress = o.progress, json = o.json_progress](const RunProgress& p) {
-      if (progress) line.show(p);
-      if (json) std::cout << progress_json(p) << std::endl;
-      return true;
-    };
-  }
+  attach_progress(hooks, line, o.progress, o.json_progress);
   hooks.on_warning = [](const std::string& note) { std::cerr << "scree-sim: warning: " << note << "\n"; };
   const std::string cache_dir = o.tank_cache_dir ? *o.tank_cache_dir : default_tank_cache_directory();
   if (!cache_dir.empty()) hooks.tank_cache = std::make_shared<const TankCache>(cache_dir);
@@ -256,7 +228,7 @@ int run_command(const std::vector<std::string>& args, const ScenarioRunner& repo
     if (o.progress) line.finish();
     std::cerr << o.job_path << (o.state_in_path.empty() ? "" : " with " + o.state_in_path)
               << ": invalid job spec" << (o.state_in_path.empty() ? "" : " or settled state") << ":\n";
-    for (const FieldError& fe : e.errors()) std::cerr << "  " << fe.pointer << ": " << fe.message << "\n";
+    print_field_errors(e.errors());
     return kExitInvalid;
   } catch (const CheckpointError& e) {
     if (o.progress) line.finish();

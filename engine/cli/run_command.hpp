@@ -10,6 +10,9 @@ struct JobSpec;
 
 namespace scree::cli {
 
+// The exit codes of every scree-sim command: 0 success, 1 the run failed, 2 invalid input or usage.
+inline constexpr int kExitOk = 0, kExitFailed = 1, kExitInvalid = 2;
+
 extern const char* const kRunUsage;
 
 // What a scenario other than the flume gets from `scree-sim run` (the flume-only options are

@@ -4,15 +4,12 @@
 //   scree-sim schema
 //   scree-sim calibrate --experiment EXP.json --base JOB.json --out REPORT.json [...] (cli/calibrate_command.hpp)
 // Exit codes: 0 success, 2 invalid spec or usage (errors on stderr), 1 failed run.
-#include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/run_command.hpp"
+#include "cli/spec_file.hpp"
 #ifdef SCREE_WITH_CALIBRATE
 #include "cli/calibrate_command.hpp"
 #endif
@@ -25,8 +22,7 @@
 namespace {
 
 using namespace scree;
-
-constexpr int kExitOk = 0, kExitFailed = 1, kExitInvalid = 2;
+using cli::kExitInvalid, cli::kExitOk;
 
 const char* kUsage =
     "  scree-sim validate JOB.json\n"
@@ -48,28 +44,9 @@ int usage_error(const std::string& message) {
   return kExitInvalid;
 }
 
-// Reads and validates; prints errors. Returns the spec or nullopt.
-std::optional<JobSpec> load_spec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    std::cerr << "scree-sim: cannot read " << path << "\n";
-    return std::nullopt;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  ParseResult parsed = parse_job_spec_text(text.str());
-  if (!parsed.spec) {
-    std::cerr << path << ": invalid job spec (" << parsed.errors.size() << " problem"
-              << (parsed.errors.size() == 1 ? "" : "s") << "):\n";
-    for (const FieldError& e : parsed.errors)
-      std::cerr << "  " << (e.pointer.empty() ? "(document)" : e.pointer) << ": " << e.message << "\n";
-  }
-  return parsed.spec;
-}
-
 int cmd_validate(const std::vector<std::string>& args) {
   if (args.size() != 1) return usage_error("validate takes one JOB.json");
-  const auto spec = load_spec(args[0]);
+  const auto spec = cli::load_spec(args[0]);
   if (!spec) return kExitInvalid;
   if (spec->scenario != "flume") {
     std::cout << args[0] << ": valid (scenario " << spec->scenario << ", " << spec->species.size() << " species)\n";

@@ -1,5 +1,6 @@
 # scree_core: what every program shares, whether it runs the DEM or not: input errors with their
-# JSON pointers, UTF-8 text, the states of stored work, exact binary archives and durable files.
+# JSON pointers, UTF-8 text, comma lists, the states of stored work, exact binary archives and
+# durable files.
 # No Eigen, no OpenMP: the client, the job-spec reader and the report link this, not the engine.
 add_library(scree_core
   field_error.cpp
