@@ -2,26 +2,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <sstream>
 
 #include "args.hpp"
 #include "commands/command.hpp"
 #include "commands/follow.hpp"
+#include "core/comma_list.hpp"
 #include "errors.hpp"
 #include "output.hpp"
 
 namespace scree::client {
 
 namespace {
-
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 long long integer_option(const Args& args, const std::string& name) {
   const std::string text = *args.value(name);
@@ -164,13 +155,13 @@ int cmd_calibrate(const Context& ctx, const std::vector<std::string>& words) {
   const nlohmann::json base = nlohmann::json::parse(read_text_file(base_path), nullptr, false);
   if (base.is_discarded()) throw UsageError(base_path + " is not valid JSON (scree validate " + base_path + " shows where)");
   nlohmann::json body = {{"base", base}};
-  if (const auto c = args.value("candidates")) body["candidates"] = split_commas(*c);
+  if (const auto c = args.value("candidates")) body["candidates"] = split_comma_list(*c);
   if (args.value("seeds")) body["seeds"] = integer_option(args, "seeds");
   if (args.value("design-levels")) body["design_levels"] = integer_option(args, "design-levels");
   if (args.value("existing-levels")) body["existing_levels"] = integer_option(args, "existing-levels");
   if (const auto m = args.value("probe-multiples")) {
     nlohmann::json list = nlohmann::json::array();
-    for (const std::string& item : split_commas(*m)) {
+    for (const std::string& item : split_comma_list(*m)) {
       char* end = nullptr;
       const double v = std::strtod(item.c_str(), &end);
       if (end != item.c_str() + item.size()) throw UsageError("--probe-multiples must be numbers separated by commas");
@@ -184,10 +175,7 @@ int cmd_calibrate(const Context& ctx, const std::vector<std::string>& words) {
   const std::string id = std::to_string(c.value("id", 0LL));
   const Outputs outputs = outputs_of(args);
   if (!args.flag("wait") && !outputs.report_json && !outputs.report_md) {
-    if (ctx.json)
-      print_json(ctx.out, c);
-    else
-      ctx.out << id << "\n";
+    print_created(ctx, c);
     return exit_ok;
   }
   if (!ctx.json) ctx.out << id << "\n" << std::flush;
@@ -221,8 +209,7 @@ int cmd_calibration_status(const Context& ctx, const std::vector<std::string>& w
                           {"finished_at", cell_at(c, "finished_at")},
                           {"error", cell_at(c, "error")}});
   }
-  const std::string status = c.value("status", std::string());
-  return status == "failed" || status == "cancelled" ? exit_job_failed : exit_ok;
+  return status_exit_code(c);
 }
 
 int cmd_calibration_list(const Context& ctx, const std::vector<std::string>& words) {
@@ -245,8 +232,7 @@ int cmd_calibration_list(const Context& ctx, const std::vector<std::string>& wor
                    verdict_text(c.value("verdict", nlohmann::json())), cell_at(c, "created_at")});
   }
   table.print(ctx.out);
-  if (page.contains("next_cursor") && page["next_cursor"].is_string())
-    ctx.err << "(more calibrations exist; narrow the filters or raise --limit)\n";
+  note_more_pages(ctx, page, "calibrations");
   return exit_ok;
 }
 
@@ -254,11 +240,7 @@ int cmd_calibration_cancel(const Context& ctx, const std::vector<std::string>& w
   const Args args(words, {});
   expect_positionals(args.positionals(), 1, "calibration ID");
   const nlohmann::json c = ctx.client().delete_json("/v1/calibrations/" + job_id_arg(args.positionals()[0]));
-  if (ctx.json)
-    print_json(ctx.out, c);
-  else
-    ctx.out << "calibration " << cell_at(c, "id") << " " << cell_at(c, "status")
-            << (c.value("status", std::string()) == "running" ? " (cancel requested)" : "") << "\n";
+  print_cancel_answer(ctx, "calibration", c);
   return exit_ok;
 }
 

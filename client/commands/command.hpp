@@ -62,4 +62,14 @@ void add_query(std::string& query, const std::string& key, const std::string& va
 // Exactly `n` positionals, else UsageError naming `what`.
 void expect_positionals(const std::vector<std::string>& positionals, std::size_t n, const std::string& what);
 
+// What the commands that show stored work (jobs, calibrations) print alike.
+// The id of work just created, alone on a line (its document with --json).
+void print_created(const Context& ctx, const nlohmann::json& created);
+// The answer to DELETE: "job 7 cancelled", "job 7 running (cancel requested)" (the document with --json).
+void print_cancel_answer(const Context& ctx, const std::string& kind, const nlohmann::json& work);
+// A note on stderr when a list page has a next page: "(more jobs exist; ...)".
+void note_more_pages(const Context& ctx, const nlohmann::json& page, const std::string& things);
+// The exit code of `status`: exit_job_failed when the work failed or was cancelled, else exit_ok.
+int status_exit_code(const nlohmann::json& work);
+
 }  // namespace scree::client

@@ -3,6 +3,7 @@
 
 #include "commands/command.hpp"
 #include "errors.hpp"
+#include "output.hpp"
 
 namespace scree::client {
 
@@ -37,6 +38,31 @@ void add_query(std::string& query, const std::string& key, const std::string& va
 void expect_positionals(const std::vector<std::string>& positionals, std::size_t n, const std::string& what) {
   if (positionals.size() < n) throw UsageError("missing " + what);
   if (positionals.size() > n) throw UsageError("unexpected argument '" + positionals[n] + "'");
+}
+
+void print_created(const Context& ctx, const nlohmann::json& created) {
+  if (ctx.json)
+    print_json(ctx.out, created);
+  else
+    ctx.out << created.value("id", 0LL) << "\n";
+}
+
+void print_cancel_answer(const Context& ctx, const std::string& kind, const nlohmann::json& work) {
+  if (ctx.json)
+    print_json(ctx.out, work);
+  else
+    ctx.out << kind << " " << cell_at(work, "id") << " " << cell_at(work, "status")
+            << (work.value("status", std::string()) == "running" ? " (cancel requested)" : "") << "\n";
+}
+
+void note_more_pages(const Context& ctx, const nlohmann::json& page, const std::string& things) {
+  if (page.contains("next_cursor") && page["next_cursor"].is_string())
+    ctx.err << "(more " << things << " exist; narrow the filters or raise --limit)\n";
+}
+
+int status_exit_code(const nlohmann::json& work) {
+  const std::string status = work.value("status", std::string());
+  return status == "failed" || status == "cancelled" ? exit_job_failed : exit_ok;
 }
 
 }  // namespace scree::client

@@ -37,10 +37,7 @@ int cmd_submit(const Context& ctx, const std::vector<std::string>& words) {
   const nlohmann::json job = client.post_json("/v1/jobs", spec);
   const std::string id = std::to_string(job.value("id", 0LL));
   if (!args.flag("wait")) {
-    if (ctx.json)
-      print_json(ctx.out, job);
-    else
-      ctx.out << id << "\n";
+    print_created(ctx, job);
     return exit_ok;
   }
   if (!ctx.json) ctx.out << id << "\n" << std::flush;
@@ -80,8 +77,7 @@ int cmd_status(const Context& ctx, const std::vector<std::string>& words) {
                           {"finished_at", cell_at(job, "finished_at")},
                           {"error", cell_at(job, "error")}});
   }
-  const std::string status = job.value("status", std::string());
-  return status == "failed" || status == "cancelled" ? exit_job_failed : exit_ok;
+  return status_exit_code(job);
 }
 
 int cmd_list(const Context& ctx, const std::vector<std::string>& words) {
@@ -101,8 +97,7 @@ int cmd_list(const Context& ctx, const std::vector<std::string>& words) {
     table.add_row({cell_at(job, "id"), cell_at(job, "name"), cell_at(job, "status"), percent_cell(job),
                    cell_at(job, "tags"), cell_at(job, "created_at")});
   table.print(ctx.out);
-  if (page.contains("next_cursor") && page["next_cursor"].is_string())
-    ctx.err << "(more jobs exist; narrow the filters or raise --limit)\n";
+  note_more_pages(ctx, page, "jobs");
   return exit_ok;
 }
 
@@ -110,11 +105,7 @@ int cmd_cancel(const Context& ctx, const std::vector<std::string>& words) {
   const Args args(words, {});
   expect_positionals(args.positionals(), 1, "job ID");
   const nlohmann::json job = ctx.client().delete_json("/v1/jobs/" + job_id_arg(args.positionals()[0]));
-  if (ctx.json)
-    print_json(ctx.out, job);
-  else
-    ctx.out << "job " << cell_at(job, "id") << " " << cell_at(job, "status")
-            << (job.value("status", std::string()) == "running" ? " (cancel requested)" : "") << "\n";
+  print_cancel_answer(ctx, "job", job);
   return exit_ok;
 }
 
