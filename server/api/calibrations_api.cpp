@@ -72,7 +72,7 @@ Response get_one(const Request& req, ApiContext& ctx) {
   const auto row = id ? ctx.store.read([&](Db& db) { return find_calibration(db, *id); }) : std::nullopt;
   if (!row) return not_found(req.params.at("id"));
   const std::string etag = calibration_etag(*row);
-  if (etag_matches(req, etag)) return not_modified(etag);
+  if (req.if_none_match(etag)) return not_modified(etag);
   Response r = json_response(200, calibration_json(*row, true));
   r.with_header("ETag", etag).with_header("Cache-Control", "no-cache");
   return r;
@@ -91,17 +91,12 @@ Response list(const Request& req, ApiContext& ctx) {
     f.experiment_id = parse_id(*e);
     if (!f.experiment_id) return problem(400, "Bad Request", "experiment_id must be a positive integer");
   }
-  if (const auto cursor = req.query_value("cursor")) {
-    f.before_id = parse_id(*cursor);
-    if (!f.before_id) return problem(400, "Bad Request", "cursor is not one this server gave out");
-  }
+  auto cursor = cursor_param(req);
+  if (auto* r = std::get_if<Response>(&cursor)) return std::move(*r);
+  f.before_id = std::get<std::optional<std::int64_t>>(cursor);
   return query_answer(req, ctx, [&] {
     auto rows = ctx.store.read([&](Db& db) { return list_calibrations(db, f); });
-    nlohmann::json next = nullptr;
-    if (static_cast<int>(rows.size()) == f.limit) {
-      rows.pop_back();
-      next = std::to_string(rows.back().id);
-    }
+    const nlohmann::json next = take_page(rows, f.limit);
     nlohmann::json items = nlohmann::json::array();
     for (const CalibrationRow& c : rows) items.push_back(calibration_json(c, false));
     return nlohmann::json{{"items", items}, {"next_cursor", next}};

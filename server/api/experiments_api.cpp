@@ -57,17 +57,12 @@ Response list(const Request& req, ApiContext& ctx) {
   if (auto* r = std::get_if<Response>(&limit)) return std::move(*r);
   const int n = std::get<int>(limit);
   ExperimentFilter f{std::nullopt, n + 1, req.query_value("lab"), req.query_value("owner")};
-  if (const auto cursor = req.query_value("cursor")) {
-    f.before_id = parse_id(*cursor);
-    if (!f.before_id) return problem(400, "Bad Request", "cursor is not one this server gave out");
-  }
+  auto cursor = cursor_param(req);
+  if (auto* r = std::get_if<Response>(&cursor)) return std::move(*r);
+  f.before_id = std::get<std::optional<std::int64_t>>(cursor);
   return query_answer(req, ctx, [&] {
     auto rows = ctx.store.read([&](Db& db) { return list_experiments(db, f); });
-    nlohmann::json next = nullptr;
-    if (static_cast<int>(rows.size()) == n + 1) {
-      rows.pop_back();
-      next = std::to_string(rows.back().id);
-    }
+    const nlohmann::json next = take_page(rows, n + 1);
     nlohmann::json items = nlohmann::json::array();
     for (const ExperimentRow& r : rows) items.push_back(experiment_json(r, false));
     return nlohmann::json{{"items", items}, {"next_cursor", next}};

@@ -49,6 +49,14 @@ std::variant<int, Response> limit_param(const Request& request, int default_limi
   return static_cast<int>(*v);
 }
 
+std::variant<std::optional<std::int64_t>, Response> cursor_param(const Request& request) {
+  const auto text = request.query_value("cursor");
+  if (!text) return std::optional<std::int64_t>{};
+  const auto id = parse_id(*text);
+  if (!id) return problem(400, "Bad Request", "cursor is not one this server gave out");
+  return id;
+}
+
 std::variant<std::optional<double>, Response> number_param(const Request& request, const std::string& name) {
   const auto text = request.query_value(name);
   if (!text) return std::optional<double>{};
@@ -65,24 +73,6 @@ bool wants_csv(const Request& request) {
   if (request.query_value("format") == std::optional<std::string>("csv")) return true;
   const std::string accept = request.header("accept").value_or("");
   return accept.find("text/csv") != std::string::npos;
-}
-
-bool etag_matches(const Request& request, const std::string& etag) {
-  const auto inm = request.header("if-none-match");
-  if (!inm) return false;
-  if (*inm == "*") return true;
-  std::size_t start = 0;
-  while (start < inm->size()) {
-    auto comma = inm->find(',', start);
-    if (comma == std::string::npos) comma = inm->size();
-    std::string tag = inm->substr(start, comma - start);
-    while (!tag.empty() && tag.front() == ' ') tag.erase(0, 1);
-    while (!tag.empty() && tag.back() == ' ') tag.pop_back();
-    if (tag.rfind("W/", 0) == 0) tag.erase(0, 2);
-    if (tag == etag) return true;
-    start = comma + 1;
-  }
-  return false;
 }
 
 Response not_modified(const std::string& etag) {

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -25,13 +26,24 @@ std::variant<int, Response> limit_param(const Request& request, int default_limi
 // An optional number query parameter; the 400 problem when present but not a finite number.
 std::variant<std::optional<double>, Response> number_param(const Request& request, const std::string& name);
 
+// ?cursor= of a list paged by id: the id the page continues below (nullopt when absent), or the
+// 400 problem when it is not one this server gave out.
+std::variant<std::optional<std::int64_t>, Response> cursor_param(const Request& request);
+
+// A list page read with one row more than it shows (`fetched`: the page size + 1): drops that row
+// and returns the next page's cursor, the last id shown; null on the last page.
+template <class Row>
+nlohmann::json take_page(std::vector<Row>& rows, int fetched) {
+  if (static_cast<int>(rows.size()) != fetched) return nullptr;
+  rows.pop_back();
+  return std::to_string(rows.back().id);
+}
+
 // True when the client asked for CSV (Accept: text/csv, or ?format=csv).
 bool wants_csv(const Request& request);
 
-// Whether an If-None-Match header matches the ETag (a list or "*").
-bool etag_matches(const Request& request, const std::string& etag);
-
-// The empty 304 answer to a conditional GET whose If-None-Match matched `etag`.
+// The empty 304 answer to a conditional GET whose If-None-Match matched `etag`
+// (Request::if_none_match).
 Response not_modified(const std::string& etag);
 
 }  // namespace scree::server

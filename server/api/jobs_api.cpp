@@ -72,7 +72,7 @@ Response get_job(const Request& req, ApiContext& ctx) {
   const auto row = ctx.store.read([&](Db& db) { return find_job(db, *id); });
   if (!row) return problem(404, "Not Found", "no job " + std::to_string(*id));
   const std::string etag = job_etag(*row);
-  if (etag_matches(req, etag)) return not_modified(etag);
+  if (req.if_none_match(etag)) return not_modified(etag);
   Response r = json_response(200, job_json(*row, true));
   r.with_header("ETag", etag).with_header("Cache-Control", "no-cache");
   return r;
@@ -89,19 +89,14 @@ Response list(const Request& req, ApiContext& ctx) {
   f.name = req.query_value("name");
   f.tag = req.query_value("tag");
   f.owner = req.query_value("owner");
-  if (const auto cursor = req.query_value("cursor")) {
-    f.before_id = parse_id(*cursor);
-    if (!f.before_id) return problem(400, "Bad Request", "cursor is not one this server gave out");
-  }
+  auto cursor = cursor_param(req);
+  if (auto* r = std::get_if<Response>(&cursor)) return std::move(*r);
+  f.before_id = std::get<std::optional<std::int64_t>>(cursor);
   ++f.limit;  // one more tells whether another page exists
   return query_answer(req, ctx, [&] {
     auto rows = ctx.store.read([&](Db& db) { return list_jobs(db, f); });
     nlohmann::json items = nlohmann::json::array();
-    nlohmann::json next = nullptr;
-    if (static_cast<int>(rows.size()) == f.limit) {
-      rows.pop_back();
-      next = std::to_string(rows.back().id);
-    }
+    const nlohmann::json next = take_page(rows, f.limit);
     for (const JobRow& j : rows) items.push_back(job_json(j, false));
     return nlohmann::json{{"items", items}, {"next_cursor", next}};
   });

@@ -46,7 +46,7 @@ Response ReadCache::answer(const Request& request, Store& store, const std::func
     entry = fresh;
     put(key, std::move(fresh));
   }
-  if (etag_matches(request, entry->etag)) return not_modified(entry->etag);
+  if (request.if_none_match(entry->etag)) return not_modified(entry->etag);
   Response r;
   r.body = entry->body;
   r.with_header("ETag", entry->etag).with_header("Cache-Control", "no-cache");

@@ -41,7 +41,7 @@ Response full(const Request& req, ApiContext& ctx) {
     return problem(406, "Not Acceptable",
                    "the full result is JSON only; /deposit, /series and /stations are also CSV");
   const std::string etag = "\"result-" + req.params.at("id") + "\"";
-  if (etag_matches(req, etag)) return not_modified(etag);
+  if (req.if_none_match(etag)) return not_modified(etag);
   Response r;
   r.body = std::move(std::get<std::string>(loaded));
   r.with_header("ETag", etag);

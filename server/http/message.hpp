@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct Request {
   std::optional<std::string> header(const std::string& name) const;
   // The first value of a query parameter, or nullopt.
   std::optional<std::string> query_value(const std::string& name) const;
+  // Whether If-None-Match matches `etag`: "*", or a comma-separated list of (possibly weak) ETags
+  // one of which is `etag` (a conditional GET, answered 304).
+  bool if_none_match(std::string_view etag) const;
 };
 
 struct Response {

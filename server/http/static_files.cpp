@@ -23,34 +23,11 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 11> kTypes{{
     {".woff2", "font/woff2"},
 }};
 
-bool ends_with(std::string_view s, std::string_view suffix) {
-  return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
-}
-
-// If-None-Match: "*" or a comma-separated list of (possibly weak) ETags.
-bool none_match(const Request& request, const std::string& etag) {
-  const auto header = request.header("if-none-match");
-  if (!header) return false;
-  if (*header == "*") return true;
-  std::string_view rest = *header;
-  while (!rest.empty()) {
-    const auto comma = rest.find(',');
-    std::string_view tag = rest.substr(0, comma);
-    while (!tag.empty() && tag.front() == ' ') tag.remove_prefix(1);
-    while (!tag.empty() && tag.back() == ' ') tag.remove_suffix(1);
-    if (tag.substr(0, 2) == "W/") tag.remove_prefix(2);
-    if (tag == etag) return true;
-    if (comma == std::string_view::npos) break;
-    rest.remove_prefix(comma + 1);
-  }
-  return false;
-}
-
 }  // namespace
 
 std::string content_type_for(std::string_view file_name) {
   for (const auto& [extension, type] : kTypes)
-    if (ends_with(file_name, extension)) return std::string(type);
+    if (file_name.ends_with(extension)) return std::string(type);
   return "application/octet-stream";
 }
 
@@ -63,7 +40,7 @@ StaticFile make_static_file(std::string_view file_name, std::string_view bytes) 
 
 Response static_file_response(const Request& request, const StaticFile& file) {
   Response r;
-  if (none_match(request, file.etag)) {
+  if (request.if_none_match(file.etag)) {
     r.status = 304;
     r.content_type.clear();
   } else {

@@ -8,8 +8,6 @@ bool is_work_status(const std::string& s) {
   return false;
 }
 
-bool is_final_status(const std::string& s) { return s == "succeeded" || s == "failed" || s == "cancelled"; }
-
 namespace {
 
 // SQL text from fixed fragments; table and column names come from WorkTable constants only.

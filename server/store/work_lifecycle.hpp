@@ -18,13 +18,13 @@
 #include <string_view>
 #include <vector>
 
+#include "core/work_status.hpp"  // is_final_status
 #include "store/db.hpp"
 
 namespace scree::server {
 
 inline constexpr const char* kWorkStatuses[] = {"queued", "running", "succeeded", "failed", "cancelled"};
 bool is_work_status(const std::string& s);
-bool is_final_status(const std::string& s);
 
 // What differs between the tables of stored work. The texts are fixed SQL fragments from this
 // program (never request text).
