@@ -4,6 +4,12 @@ import { h } from './dom.js';
 import { progressText } from './format.js';
 import { describeError } from './api.js';
 
+// The final states of stored work (jobs, calibrations): they never change again (the server's
+// engine/core/work_status.hpp).
+export function isFinalStatus(status) {
+  return status === 'succeeded' || status === 'failed' || status === 'cancelled';
+}
+
 export function statusBadge(status) {
   return h('span', { class: ['badge', status], dataset: { status } }, status);
 }

@@ -7,9 +7,7 @@ import { api, ApiError, describeError } from '../api.js';
 import { h, clear, field } from '../dom.js';
 import { num, dateTime, DASH } from '../format.js';
 import { poll } from '../poll.js';
-import { statusBadge, progressCell, errorNotice, notice } from '../widgets.js';
-
-const FINAL = new Set(['succeeded', 'failed', 'cancelled']);
+import { statusBadge, progressCell, errorNotice, notice, isFinalStatus } from '../widgets.js';
 
 function unavailable(root) {
   root.append(h('div', { class: 'notice', id: 'calibrations-unavailable', role: 'status' },
@@ -146,7 +144,7 @@ async function renderOne(root, id) {
       h('dt', {}, 'Finished'), h('dd', {}, dateTime(c.finished_at))));
     if (c.progress) body.append(progressCell(c));
     if (c.error) body.append(h('pre', { class: 'log' }, String(c.error)));
-    if (FINAL.has(c.status)) {
+    if (isFinalStatus(c.status)) {
       let report = c.report;
       const link = c.links && c.links.report;
       if (!report && link) {

@@ -5,14 +5,12 @@ import { api, describeError } from '../api.js';
 import { h, clear, field, downloadText } from '../dom.js';
 import { dateTime, DASH } from '../format.js';
 import { poll } from '../poll.js';
-import { statusBadge, progressCell, errorNotice, notice } from '../widgets.js';
+import { statusBadge, progressCell, errorNotice, notice, isFinalStatus } from '../widgets.js';
 import { runoutFigures, cumulativeChart, seriesFigures, stationFigures, runoutSummary, statsList, gapTable } from './job_results.js';
-
-const FINAL = new Set(['succeeded', 'failed', 'cancelled']);
 
 function metaList(job) {
   return h('dl', { class: 'kv' },
-    h('dt', {}, 'Status'), h('dd', { id: 'job-status' }, statusBadge(job.status), job.cancel_requested && !FINAL.has(job.status) ? ' (cancel requested)' : ''),
+    h('dt', {}, 'Status'), h('dd', { id: 'job-status' }, statusBadge(job.status), job.cancel_requested && !isFinalStatus(job.status) ? ' (cancel requested)' : ''),
     h('dt', {}, 'Tags'), h('dd', {}, (job.tags || []).join(', ') || DASH),
     h('dt', {}, 'Created'), h('dd', {}, dateTime(job.created_at)),
     h('dt', {}, 'Started'), h('dd', {}, dateTime(job.started_at)),
@@ -65,7 +63,7 @@ export async function render(root, ctx) {
 
   function renderHead() {
     clear(head);
-    const active = !FINAL.has(job.status);
+    const active = !isFinalStatus(job.status);
     const cancel = h('button', {
       type: 'button', class: 'danger',
       onClick: async () => {
@@ -140,7 +138,7 @@ export async function render(root, ctx) {
       document.title = `${heading.textContent} \u00b7 Scree`;
       clear(message);
       renderHead();
-      if (FINAL.has(job.status)) {
+      if (isFinalStatus(job.status)) {
         poller.stop();
         if (!resultsShown) await showResults();
         return undefined;
