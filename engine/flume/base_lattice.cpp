@@ -79,14 +79,7 @@ std::vector<ParticleInit> build_base_lattice(const FlumeProfile& profile, double
         const Vec3 centre = start + (x - x0) * along + y * Vec3::UnitY() + lift;
         if (placed.any_closer_than(centre, min_distance_m)) continue;
         placed.insert(centre);
-        ParticleInit p;
-        p.position_m = centre;
-        p.radius_m = 0.5 * d;
-        p.density_kg_m3 = density_kg_m3;
-        p.material = material;
-        p.species = kBaseSpecies;
-        p.fixed = true;
-        out.push_back(p);
+        out.push_back(base_sphere(centre, d, material, density_kg_m3));
       }
     }
   }

@@ -14,6 +14,18 @@ namespace scree {
 // Species label of base spheres (they are fixed and belong to no flowing species).
 inline constexpr std::uint16_t kBaseSpecies = std::numeric_limits<std::uint16_t>::max();
 
+// One fixed sphere of a rough base (species kBaseSpecies).
+inline ParticleInit base_sphere(const Vec3& centre_m, double diameter_m, std::uint16_t material, double density_kg_m3) {
+  ParticleInit p;
+  p.position_m = centre_m;
+  p.radius_m = 0.5 * diameter_m;
+  p.density_kg_m3 = density_kg_m3;
+  p.material = material;
+  p.species = kBaseSpecies;
+  p.fixed = true;
+  return p;
+}
+
 // Touching spheres of diameter_m, centres diameter_m / 2 above the bed plane, in rows along the
 // downstream direction (row spacing d sqrt(3)/2, odd rows shifted by d/2), rows centred across the
 // channel with |y| <= w/2 - d/2. The phase along a row is anchored to the curvilinear x (centres

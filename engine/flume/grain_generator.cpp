@@ -37,6 +37,16 @@ double sphere_mass_kg(double diameter_m, double density_kg_m3) {
   return density_kg_m3 * std::numbers::pi / 6.0 * diameter_m * diameter_m * diameter_m;
 }
 
+ParticleInit grain_particle(const GeneratedGrain& grain, const Vec3& position_m, const std::vector<SpeciesSpec>& species) {
+  ParticleInit p;
+  p.position_m = position_m;
+  p.radius_m = 0.5 * grain.diameter_m;
+  p.density_kg_m3 = species[grain.species].density_kg_m3;
+  p.material = grain.species;
+  p.species = grain.species;
+  return p;
+}
+
 FieldErrors validate_species_for_generation(const std::vector<SpeciesSpec>& species) {
   FieldErrors errors;
   if (species.size() > std::numeric_limits<std::uint16_t>::max())

@@ -91,9 +91,13 @@ std::vector<Vec3> place_grains(const std::vector<GeneratedGrain>& grains, const 
   return place_grains_in_region(grains, tank, rng, errors, settings);
 }
 
-std::vector<Vec3> place_grains_in_region(const std::vector<GeneratedGrain>& grains, const TankRegion& tank, Rng& rng,
-                                         FieldErrors* errors, const TankFillSettings& settings) {
-  const TankFrame frame(tank);
+namespace {
+
+// What makes a fill impossible: a degenerate tank, bad settings, grains that have no positive size
+// or do not fit between the walls (at most about 20 problems). Sets `r_max_m` to the largest
+// radius seen.
+FieldErrors fill_problems(const std::vector<GeneratedGrain>& grains, const TankRegion& tank, const TankFrame& frame,
+                          const TankFillSettings& settings, double& r_max_m) {
   FieldErrors found;
   if (!(tank.length_m > 0.0) || !(tank.width_m > 0.0) || !(frame.normal_z > 0.0) || !(frame.u_length_m > 0.0))
     found.push_back({"/flume/tank", "tank region is degenerate (length, width, or a floor not facing up)"});
@@ -101,7 +105,7 @@ std::vector<Vec3> place_grains_in_region(const std::vector<GeneratedGrain>& grai
       !(settings.local_step_fraction >= 0.0))
     found.push_back({"/flume/tank", "fill settings need trials >= 1, local trials >= 0, gap and step >= 0"});
   const double g = settings.gap_fraction;
-  double r_max_m = 0.0;
+  r_max_m = 0.0;
   for (std::size_t i = 0; i < grains.size(); ++i) {
     const double r = 0.5 * grains[i].diameter_m;
     r_max_m = std::max(r_max_m, r);
@@ -113,10 +117,20 @@ std::vector<Vec3> place_grains_in_region(const std::vector<GeneratedGrain>& grai
     }
     if (found.size() > 20) break;  // enough to say what is wrong
   }
-  if (!found.empty()) {
+  return found;
+}
+
+}  // namespace
+
+std::vector<Vec3> place_grains_in_region(const std::vector<GeneratedGrain>& grains, const TankRegion& tank, Rng& rng,
+                                         FieldErrors* errors, const TankFillSettings& settings) {
+  const TankFrame frame(tank);
+  double r_max_m = 0.0;
+  if (FieldErrors found = fill_problems(grains, tank, frame, settings, r_max_m); !found.empty()) {
     report(std::move(found), errors);
     return {};
   }
+  const double g = settings.gap_fraction;
 
   std::vector<std::uint32_t> order(grains.size());
   std::iota(order.begin(), order.end(), 0u);
@@ -154,6 +168,16 @@ std::vector<Vec3> place_grains_in_region(const std::vector<GeneratedGrain>& grai
     };
     auto allowed = [&](double u, double c) { return !settings.footprint || settings.footprint(u, c, wall_gap_m); };
     double best_z = std::numeric_limits<double>::infinity(), best_u = 0.0, best_c = 0.0;
+    // Keeps (u, c) when the grain is allowed there and lands lower than at the best place so far.
+    auto try_place = [&](double u, double c) {
+      if (!allowed(u, c)) return;
+      const double z = landing_z(u, c);
+      if (z < best_z) {
+        best_z = z;
+        best_u = u;
+        best_c = c;
+      }
+    };
     for (int trial = 0; trial < settings.trials_per_grain; ++trial) {
       // Without a footprint this is one draw per trial, as it always was (the same fill bits).
       double u = rng.uniform(u_lo, u_hi), c = rng.uniform(c_lo, c_hi);
@@ -161,26 +185,14 @@ std::vector<Vec3> place_grains_in_region(const std::vector<GeneratedGrain>& grai
         u = rng.uniform(u_lo, u_hi);
         c = rng.uniform(c_lo, c_hi);
       }
-      if (!allowed(u, c)) continue;
-      const double z = landing_z(u, c);
-      if (z < best_z) {
-        best_z = z;
-        best_u = u;
-        best_c = c;
-      }
+      try_place(u, c);
     }
     // Greedy local search around the best landing place: finds the bottom of the pocket.
     for (int trial = 0; trial < settings.local_trials_per_grain; ++trial) {
       const double step_m = settings.local_step_fraction * r;
       const double u = std::clamp(best_u + rng.uniform(-step_m, step_m), u_lo, u_hi);
       const double c = std::clamp(best_c + rng.uniform(-step_m, step_m), c_lo, c_hi);
-      if (!allowed(u, c)) continue;
-      const double z = landing_z(u, c);
-      if (z < best_z) {
-        best_z = z;
-        best_u = u;
-        best_c = c;
-      }
+      try_place(u, c);
     }
     if (!std::isfinite(best_z)) {
       report({{"/species/" + std::to_string(grains[i].species) + "/diameter_max_m",

@@ -17,15 +17,6 @@ namespace {
 // mass is the effective mass there); it only has to be valid.
 constexpr double kBaseDensityKgM3 = 2650.0;
 
-InteractionParameters interaction(const InteractionSpec& s) {
-  InteractionParameters p;
-  p.friction = s.friction;
-  p.rolling_friction = s.rolling_friction;
-  p.restitution = s.restitution;
-  p.cohesion_energy_density_j_m3 = s.cohesion_energy_density_j_m3;
-  return p;
-}
-
 // The flume's layout of materials and pairs (scenario/flume_scenario.cpp), with the plate in the
 // base's place and the cylinder in the walls'.
 void materials_and_pairs(const JobSpec& spec, std::vector<Material>& materials,
@@ -38,10 +29,10 @@ void materials_and_pairs(const JobSpec& spec, std::vector<Material>& materials,
   materials.push_back({"plate", spec.material.youngs_modulus_pa, spec.material.poisson_ratio});
   materials.push_back({"cylinder", spec.material.youngs_modulus_pa, spec.material.poisson_ratio});
   const std::size_t n = materials.size();
-  table.assign(n, std::vector<InteractionParameters>(n, interaction(spec.contact.flow_flow)));
+  table.assign(n, std::vector<InteractionParameters>(n, interaction_parameters(spec.contact.flow_flow)));
   for (std::size_t k = 0; k < species_count; ++k) {
-    table[k][species_count] = table[species_count][k] = interaction(spec.contact.flow_base);
-    table[k][species_count + 1] = table[species_count + 1][k] = interaction(spec.contact.flow_wall);
+    table[k][species_count] = table[species_count][k] = interaction_parameters(spec.contact.flow_base);
+    table[k][species_count + 1] = table[species_count + 1][k] = interaction_parameters(spec.contact.flow_wall);
   }
 }
 
@@ -93,14 +84,7 @@ std::vector<ParticleInit> plate_lattice(double plate_diameter_m, double diameter
     for (int i = -columns; i <= columns; ++i) {
       const double x = i * d + shift;
       if (x * x + y * y > reach_m * reach_m * (1.0 + 1e-12)) continue;
-      ParticleInit p;
-      p.position_m = Vec3(x, y, 0.5 * d);
-      p.radius_m = 0.5 * d;
-      p.density_kg_m3 = density_kg_m3;
-      p.material = material;
-      p.species = kBaseSpecies;
-      p.fixed = true;
-      out.push_back(p);
+      out.push_back(base_sphere(Vec3(x, y, 0.5 * d), d, material, density_kg_m3));
     }
   }
   return out;
@@ -148,12 +132,7 @@ ReposeScene build_repose_scene(const JobSpec& spec, std::size_t parallel_min_ite
   ParticleStore store;
   double mass_kg = 0.0, diameter_sum_m = 0.0;
   for (std::size_t i = 0; i < grains.size(); ++i) {
-    ParticleInit p;
-    p.position_m = positions[i];
-    p.radius_m = 0.5 * grains[i].diameter_m;
-    p.density_kg_m3 = spec.species[grains[i].species].density_kg_m3;
-    p.material = grains[i].species;
-    p.species = grains[i].species;
+    const ParticleInit p = grain_particle(grains[i], positions[i], spec.species);
     store.add(p);
     mass_kg += sphere_mass_kg(grains[i].diameter_m, p.density_kg_m3);
     diameter_sum_m += grains[i].diameter_m;

@@ -34,9 +34,7 @@ Integrator integrator_from(const std::string& name) {
   return name == "velocity_verlet" ? Integrator::standard_verlet : Integrator::synchronized_verlet;
 }
 
-namespace {
-
-InteractionParameters interaction(const InteractionSpec& s) {
+InteractionParameters interaction_parameters(const InteractionSpec& s) {
   InteractionParameters p;
   p.friction = s.friction;
   p.rolling_friction = s.rolling_friction;
@@ -44,6 +42,8 @@ InteractionParameters interaction(const InteractionSpec& s) {
   p.cohesion_energy_density_j_m3 = s.cohesion_energy_density_j_m3;
   return p;
 }
+
+namespace {
 
 // What a spec makes of the model, whatever the particles: materials, the contact table, the
 // simulation settings and the flume's geometry.
@@ -74,10 +74,12 @@ ScenarioModel scenario_model(const JobSpec& spec, std::size_t parallel_min_items
   for (std::size_t a = 0; a < n_materials; ++a) {
     for (std::size_t b = 0; b < n_materials; ++b) {
       const bool a_flow = a < species_count, b_flow = b < species_count;
-      if (a_flow && b_flow) m.table[a][b] = interaction(spec.contact.flow_flow);
-      else if ((a_flow && b == base_material) || (b_flow && a == base_material)) m.table[a][b] = interaction(spec.contact.flow_base);
-      else if ((a_flow && b == wall_material) || (b_flow && a == wall_material)) m.table[a][b] = interaction(spec.contact.flow_wall);
-      else m.table[a][b] = interaction(spec.contact.flow_flow);  // base-wall, base-base: never evaluated
+      if (a_flow && b_flow) m.table[a][b] = interaction_parameters(spec.contact.flow_flow);
+      else if ((a_flow && b == base_material) || (b_flow && a == base_material))
+        m.table[a][b] = interaction_parameters(spec.contact.flow_base);
+      else if ((a_flow && b == wall_material) || (b_flow && a == wall_material))
+        m.table[a][b] = interaction_parameters(spec.contact.flow_wall);
+      else m.table[a][b] = interaction_parameters(spec.contact.flow_flow);  // base-wall, base-base: never evaluated
     }
   }
 
@@ -115,12 +117,7 @@ FlumeScenario build_flume_scenario(const JobSpec& spec, std::size_t parallel_min
     const std::vector<GeneratedGrain> grains = generate_grains(spec.species, rng);
     const std::vector<Vec3> positions = place_grains(grains, geometry.tank, geometry.profile, rng);
     for (std::size_t g = 0; g < grains.size(); ++g) {
-      ParticleInit p;
-      p.position_m = positions[g];
-      p.radius_m = 0.5 * grains[g].diameter_m;
-      p.density_kg_m3 = spec.species[grains[g].species].density_kg_m3;
-      p.material = grains[g].species;
-      p.species = grains[g].species;
+      const ParticleInit p = grain_particle(grains[g], positions[g], spec.species);
       store.add(p);
       released_mass_kg += sphere_mass_kg(grains[g].diameter_m, p.density_kg_m3);
     }

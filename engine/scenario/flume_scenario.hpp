@@ -20,6 +20,10 @@ struct FlumeScenario {
   double fill_top_height_m = 0.0;  // top of the loose fill above the tank floor, before settling
 };
 
+// The contact parameters of one kind of contact (flow-flow, flow-base, flow-wall) as the pair
+// table holds them (the repose test's table too).
+InteractionParameters interaction_parameters(const InteractionSpec& s);
+
 // Material ids: species k uses material k; the base uses species_count, walls species_count + 1.
 RollingModel rolling_model_from(const std::string& name);
 DampingModel damping_model_from(const std::string& name);

@@ -37,14 +37,14 @@ void parse_tank(const nlohmann::json* value, const std::string& pointer, TankSpe
   r.finish();
 }
 
+}  // namespace
+
 void parse_base(const nlohmann::json* value, const std::string& pointer, BaseSpec& base, FieldErrors& errors) {
   ObjectReader r(value, pointer, errors);
   r.choice("kind", base.kind, {"particles", "flat"});
   r.number("diameter_m", base.diameter_m, Bounds::positive());
   r.finish();
 }
-
-}  // namespace
 
 void parse_flume(const nlohmann::json* value, FlumeSpec& flume, FieldErrors& errors) {
   ObjectReader r(value, "/flume", errors);

@@ -23,4 +23,7 @@ std::vector<SpeciesSpec> parse_species_list(const nlohmann::json* list, const Ma
 
 void parse_flume(const nlohmann::json* value, FlumeSpec& flume, FieldErrors& errors);
 
+// A rough base ({kind, diameter_m}): the flume's and the repose plate's (flume_json.cpp).
+void parse_base(const nlohmann::json* value, const std::string& pointer, BaseSpec& base, FieldErrors& errors);
+
 }  // namespace scree::spec_json

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "repose/repose_sizes.hpp"
+#include "spec/job_spec_sections.hpp"
 
 namespace scree::spec_json {
 namespace {
@@ -28,13 +29,6 @@ void parse_fit(const nlohmann::json* value, const std::string& pointer, ReposeFi
   if (r.usable() && low_ok && high_ok && !(fit.flank_low_fraction < fit.flank_high_fraction))
     r.error("flank_high_fraction",
             "must be > flank_low_fraction (" + format_number(fit.flank_low_fraction) + "): the flank lies between them");
-  r.finish();
-}
-
-void parse_base(const nlohmann::json* value, const std::string& pointer, BaseSpec& base, FieldErrors& errors) {
-  ObjectReader r(value, pointer, errors);
-  r.choice("kind", base.kind, {"particles", "flat"});
-  r.number("diameter_m", base.diameter_m, Bounds::positive());
   r.finish();
 }
 
