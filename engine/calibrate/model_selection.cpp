@@ -141,65 +141,85 @@ ExistingRefit refit_existing(const SelectionInput& in, const Eigen::VectorXd& z)
   return {f.chi2, f.change};
 }
 
-}  // namespace
+// What the scores share: the number of observables and whether the null is calibrated by
+// simulation (its critical values) or taken from the chi-square distribution.
+struct SelectionScale {
+  double n = 0.0, log_n = 0.0;
+  double p_e = 0.0;    // existing parameters
+  std::size_t m = 0;   // candidates
+  bool calibrated = false;
+};
 
-Selection select_model(const SelectionInput& in) {
-  Selection s;
-  const auto n = static_cast<double>(in.z.size());
-  const double log_n = std::log(n);
-  const auto p_e = static_cast<double>(in.existing.cols());
-  const std::size_t m = in.candidates.size();
-  const bool calibrated = in.null.replicates > 0 && in.null.single_critical.size() == m;
-  s.calibrated_null = calibrated;
+SelectionScale selection_scale(const SelectionInput& in) {
+  SelectionScale k;
+  k.n = static_cast<double>(in.z.size());
+  k.log_n = std::log(k.n);
+  k.p_e = static_cast<double>(in.existing.cols());
+  k.m = in.candidates.size();
+  k.calibrated = in.null.replicates > 0 && in.null.single_critical.size() == k.m;
+  return k;
+}
+
+// The gap test, the re-fit of the existing parameters alone, and the critical value of the
+// nested test of a candidate beyond them.
+void test_gap_and_existing(const SelectionInput& in, const SelectionScale& k, Selection& s) {
+  s.calibrated_null = k.calibrated;
   s.observables = static_cast<std::size_t>(in.z.size());
   s.chi2_baseline = in.z.squaredNorm();
-  s.chi2_gap_critical = calibrated ? in.null.gap_critical : chi2_quantile(n, in.level);
+  s.chi2_gap_critical = k.calibrated ? in.null.gap_critical : chi2_quantile(k.n, in.level);
   s.gap = s.chi2_baseline > s.chi2_gap_critical;
   s.existing_fit = bounded_least_squares(in.existing, in.z, in.existing_bounds);
-  s.bic_existing = s.existing_fit.chi2 + p_e * log_n;
-  s.existing_critical = calibrated ? in.null.existing_critical : chi2_quantile(n - p_e, in.level);
+  s.bic_existing = s.existing_fit.chi2 + k.p_e * k.log_n;
+  s.existing_critical = k.calibrated ? in.null.existing_critical : chi2_quantile(k.n - k.p_e, in.level);
   s.existing_fits = s.existing_fit.chi2 <= s.existing_critical;
   // Family-wise critical value of max_c D_c; uncalibrated: Bonferroni over the m candidates on
   // the one-sided (chi-bar-square) tail, P(D_c > d) = P(chi2_1 > d) / 2 = (1 - level) / m.
-  if (calibrated) {
+  if (k.calibrated) {
     s.beyond_critical = in.null.beyond_critical;
   } else {
-    const double q = normal_quantile(1.0 - (1.0 - in.level) / static_cast<double>(std::max<std::size_t>(m, 1)));
+    const double q = normal_quantile(1.0 - (1.0 - in.level) / static_cast<double>(std::max<std::size_t>(k.m, 1)));
     s.beyond_critical = q * q;
   }
+}
 
-  const double fit_single = chi2_quantile(n - p_e - 1, in.level);
-  const double fit_pair = chi2_quantile(n - p_e - 2, in.level);
-  for (std::size_t c = 0; c < m; ++c) {
-    const CandidateResponse& resp = in.candidates[c];
-    CandidateScore cs;
-    cs.index = c;
-    cs.signature_norm = remove_span(in.existing, resp.slope()).norm();
-    const auto [lo, hi] = search_range(resp, in.candidate_bounds[c]);
-    double best_chi2 = s.existing_fit.chi2, best_change = 0.0;
-    for (int g = 0; g < in.grid_single; ++g) {
-      const double change = lo + (hi - lo) * g / (in.grid_single - 1);
-      const double chi2 = refit_existing(in, in.z - resp.at(change)).chi2;
-      if (chi2 < best_chi2) {
-        best_chi2 = chi2;
-        best_change = change;
-      }
+// Candidate c alone: its best change on the grid over its searched range, the existing
+// parameters re-fitted at each; `fit_single` is the uncalibrated critical value.
+CandidateScore score_single(const SelectionInput& in, const SelectionScale& k, const Selection& s, std::size_t c,
+                            double fit_single) {
+  const CandidateResponse& resp = in.candidates[c];
+  CandidateScore cs;
+  cs.index = c;
+  cs.signature_norm = remove_span(in.existing, resp.slope()).norm();
+  const auto [lo, hi] = search_range(resp, in.candidate_bounds[c]);
+  double best_chi2 = s.existing_fit.chi2, best_change = 0.0;
+  for (int g = 0; g < in.grid_single; ++g) {
+    const double change = lo + (hi - lo) * g / (in.grid_single - 1);
+    const double chi2 = refit_existing(in, in.z - resp.at(change)).chi2;
+    if (chi2 < best_chi2) {
+      best_chi2 = chi2;
+      best_change = change;
     }
-    cs.chi2 = best_chi2;
-    cs.chi2_drop = s.existing_fit.chi2 - best_chi2;
-    cs.bic = best_chi2 + (p_e + 1) * log_n;
-    cs.change = best_change;
-    const double range = hi - lo;
-    // Pinned at a physical bound (not merely at the end of the probed range) is inadmissible.
-    const bool at_bound = (std::abs(best_change - in.candidate_bounds[c].lo) <= 1e-9 * range) ||
-                          (std::abs(best_change - in.candidate_bounds[c].hi) <= 1e-9 * range);
-    cs.admissible = cs.signature_norm > 0.0 && cs.chi2_drop > 0.0 && best_change != 0.0 && !at_bound;
-    cs.critical = calibrated ? in.null.single_critical[c] : fit_single;
-    cs.fits = cs.admissible && best_chi2 <= cs.critical;
-    s.singles.push_back(cs);
   }
-  for (std::size_t a = 0; a < m; ++a)
-    for (std::size_t c = a + 1; c < m; ++c) {
+  cs.chi2 = best_chi2;
+  cs.chi2_drop = s.existing_fit.chi2 - best_chi2;
+  cs.bic = best_chi2 + (k.p_e + 1) * k.log_n;
+  cs.change = best_change;
+  const double range = hi - lo;
+  // Pinned at a physical bound (not merely at the end of the probed range) is inadmissible.
+  const bool at_bound = (std::abs(best_change - in.candidate_bounds[c].lo) <= 1e-9 * range) ||
+                        (std::abs(best_change - in.candidate_bounds[c].hi) <= 1e-9 * range);
+  cs.admissible = cs.signature_norm > 0.0 && cs.chi2_drop > 0.0 && best_change != 0.0 && !at_bound;
+  cs.critical = k.calibrated ? in.null.single_critical[c] : fit_single;
+  cs.fits = cs.admissible && best_chi2 <= cs.critical;
+  return cs;
+}
+
+// Every pair with at least one admissible member, scored on the grid of both changes; the
+// admissible ones go to s.pairs. Needs s.singles in candidate order.
+void score_pairs(const SelectionInput& in, const SelectionScale& k, Selection& s) {
+  const double fit_pair = chi2_quantile(k.n - k.p_e - 2, in.level);
+  for (std::size_t a = 0; a < k.m; ++a)
+    for (std::size_t c = a + 1; c < k.m; ++c) {
       if (!s.singles[a].admissible && !s.singles[c].admissible) continue;
       const auto [lo_a, hi_a] = search_range(in.candidates[a], in.candidate_bounds[a]);
       const auto [lo_c, hi_c] = search_range(in.candidates[c], in.candidate_bounds[c]);
@@ -217,26 +237,25 @@ Selection select_model(const SelectionInput& in) {
           }
         }
       }
-      ps.bic = ps.chi2 + (p_e + 2) * log_n;
+      ps.bic = ps.chi2 + (k.p_e + 2) * k.log_n;
       auto inside = [](double x, const Bounds1& b) { return x > b.lo && x < b.hi && x != 0.0; };
       ps.admissible = inside(ps.change_first, in.candidate_bounds[a]) && inside(ps.change_second, in.candidate_bounds[c]) &&
                       s.singles[a].signature_norm > 0 && s.singles[c].signature_norm > 0;
       const double pair_critical =
-          calibrated ? in.null.pair_critical(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c)) : fit_pair;
+          k.calibrated ? in.null.pair_critical(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c)) : fit_pair;
       ps.fits = ps.admissible && ps.chi2 <= pair_critical;
       if (ps.admissible) s.pairs.push_back(ps);
     }
-  std::sort(s.singles.begin(), s.singles.end(), [](const CandidateScore& x, const CandidateScore& y) {
-    if (x.admissible != y.admissible) return x.admissible;
-    return x.bic < y.bic;
-  });
-  std::sort(s.pairs.begin(), s.pairs.end(), [](const PairScore& x, const PairScore& y) { return x.bic < y.bic; });
+}
 
+// The verdict from the scored selection (singles and pairs sorted best first): its kind, the
+// named effects and the reason.
+void decide_verdict(const SelectionInput& in, Selection& s) {
   if (!s.gap) {
     s.kind = VerdictKind::no_discrepancy;
     s.reason = "the residual is within the noise (chi2 " + std::to_string(s.chi2_baseline) + " <= " +
                std::to_string(s.chi2_gap_critical) + ")";
-    return s;
+    return;
   }
   const CandidateScore* best = s.singles.empty() || !s.singles.front().admissible ? nullptr : &s.singles.front();
   const PairScore* best_pair = s.pairs.empty() ? nullptr : &s.pairs.front();
@@ -249,7 +268,7 @@ Selection select_model(const SelectionInput& in) {
     s.kind = VerdictKind::calibration_drift;
     s.reason = "re-fitting the existing parameters closes the gap; no candidate improves the fit significantly "
                "(chi2 drop " + std::to_string(s.beyond_drop) + " <= " + std::to_string(s.beyond_critical) + ")";
-    return s;
+    return;
   }
   // A pair is preferred only with strong evidence over the best single effect (parsimony: a
   // second effect must earn its place).
@@ -257,7 +276,7 @@ Selection select_model(const SelectionInput& in) {
     s.kind = VerdictKind::named;
     s.effects = {best_pair->first, best_pair->second};
     s.reason = "two effects together fit within the noise and beat every single effect strongly (BIC)";
-    return s;
+    return;
   }
   // A single effect is named only with evidence for it (the nested test) and when it is
   // adequate (fits): a candidate that fits but lowers chi2 no more than chance would is no
@@ -274,21 +293,21 @@ Selection select_model(const SelectionInput& in) {
         s.effects = {best->index, r.index};
         s.cosine_of_pair = cosine;
         s.reason = "two candidates with near-parallel signatures fit equally well";
-        return s;
+        return;
       }
     }
     s.kind = VerdictKind::named;
     s.effects = {best->index};
     s.reason = "one candidate fits within the noise with an admissible value and wins by BIC (chi2 drop " +
                std::to_string(s.beyond_drop) + ", critical " + std::to_string(s.beyond_critical) + ")";
-    return s;
+    return;
   }
   if (s.existing_fits) {
     // A candidate improves the fit significantly but does not itself fit within the noise, while
     // the re-tuned existing parameters do: the simpler, adequate model.
     s.kind = VerdictKind::calibration_drift;
     s.reason = "re-fitting the existing parameters closes the gap; the significantly better candidate does not fit";
-    return s;
+    return;
   }
   s.kind = VerdictKind::unexplained;
   s.reason = best && best->fits
@@ -296,6 +315,23 @@ Selection select_model(const SelectionInput& in) {
                    "does not improve on them significantly (chi2 drop " + std::to_string(s.beyond_drop) + " <= " +
                        std::to_string(s.beyond_critical) + ")"
                  : "no candidate (or pair) with an admissible value fits the gap within the noise";
+}
+
+}  // namespace
+
+Selection select_model(const SelectionInput& in) {
+  Selection s;
+  const SelectionScale k = selection_scale(in);
+  test_gap_and_existing(in, k, s);
+  const double fit_single = chi2_quantile(k.n - k.p_e - 1, in.level);
+  for (std::size_t c = 0; c < k.m; ++c) s.singles.push_back(score_single(in, k, s, c, fit_single));
+  score_pairs(in, k, s);
+  std::sort(s.singles.begin(), s.singles.end(), [](const CandidateScore& x, const CandidateScore& y) {
+    if (x.admissible != y.admissible) return x.admissible;
+    return x.bic < y.bic;
+  });
+  std::sort(s.pairs.begin(), s.pairs.end(), [](const PairScore& x, const PairScore& y) { return x.bic < y.bic; });
+  decide_verdict(in, s);
   return s;
 }
 

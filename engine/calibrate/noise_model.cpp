@@ -113,6 +113,27 @@ NoiseModel make_noise_model(const Eigen::MatrixXd& baseline, const Eigen::Matrix
   return m;
 }
 
+namespace {
+
+// The drop in chi2 from fitting two whitened signatures a1, a2 (off the existing span) to ze:
+// sign-constrained least squares in two variables by its active sets, both free (when
+// `allowed(b1, b2)` accepts the signs), one alone (gain1, gain2), none.
+template <class Allowed>
+double pair_gain(const Eigen::VectorXd& a1, const Eigen::VectorXd& a2, const Eigen::VectorXd& ze, double gain1,
+                 double gain2, const Allowed& allowed) {
+  double g = std::max(gain1, gain2);
+  const double a11 = a1.squaredNorm(), a22 = a2.squaredNorm(), a12 = a1.dot(a2);
+  const double det = a11 * a22 - a12 * a12;
+  if (det > 1e-12 * std::max(1e-300, a11 * a22)) {
+    const double y1 = a1.dot(ze), y2 = a2.dot(ze);
+    const double b1 = (a22 * y1 - a12 * y2) / det, b2 = (a11 * y2 - a12 * y1) / det;
+    if (allowed(b1, b2)) g = std::max(g, b1 * y1 + b2 * y2);
+  }
+  return g;
+}
+
+}  // namespace
+
 NullCalibration calibrate_null(const NoiseModel& noise, const NullModelInput& in) {
   NullCalibration out;
   const Eigen::Index n = noise.covariance.rows();
@@ -187,19 +208,10 @@ NullCalibration calibrate_null(const NoiseModel& noise, const NullModelInput& in
     }
     tmax[b] = best;
     for (std::size_t c1 = 0; c1 < m; ++c1)
-      for (std::size_t c2 = c1 + 1; c2 < m; ++c2) {
-        // Sign-constrained least squares in two variables by its active sets: both free (when the
-        // signs are allowed), one alone, none.
-        double g = std::max(gain[c1], gain[c2]);
-        const double a11 = ac[c1].squaredNorm(), a22 = ac[c2].squaredNorm(), a12 = ac[c1].dot(ac[c2]);
-        const double det = a11 * a22 - a12 * a12;
-        if (det > 1e-12 * std::max(1e-300, a11 * a22)) {
-          const double y1 = ac[c1].dot(ze), y2 = ac[c2].dot(ze);
-          const double b1 = (a22 * y1 - a12 * y2) / det, b2 = (a11 * y2 - a12 * y1) / det;
-          if (allowed(c1, b1) && allowed(c2, b2)) g = std::max(g, b1 * y1 + b2 * y2);
-        }
-        tpair[c1 * m + c2][b] = te[b] - g;
-      }
+      for (std::size_t c2 = c1 + 1; c2 < m; ++c2)
+        tpair[c1 * m + c2][b] = te[b] - pair_gain(ac[c1], ac[c2], ze, gain[c1], gain[c2], [&](double b1, double b2) {
+                                  return allowed(c1, b1) && allowed(c2, b2);
+                                });
   }
   out.replicates = b_total;
   out.gap_critical = upper_quantile(t0, in.level);

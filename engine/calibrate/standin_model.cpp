@@ -24,9 +24,9 @@ struct Parcel {
   std::size_t species;
 };
 
-}  // namespace
-
-DepositCurves standin_run(const JobSpec& spec, const StandinOptions& options) {
+// The parcels of every species that stay in the flume, each at the distance it travels: the
+// release draws and the sliding-block model (the random numbers drawn in one fixed order).
+std::vector<Parcel> run_parcels(const JobSpec& spec, const StandinOptions& options) {
   Rng rng(spec.run.seed * 0x9e3779b97f4a7c15ULL + 17);
   const auto& c = spec.contact;
   const bool rolling = c.rolling_model != "none";
@@ -104,6 +104,13 @@ DepositCurves standin_run(const JobSpec& spec, const StandinOptions& options) {
   }
   std::sort(parcels.begin(), parcels.end(), [](const Parcel& a, const Parcel& b) { return a.x_m < b.x_m; });
 
+  return parcels;
+}
+
+// Cumulative mass curves on the deposit bins from the sorted parcels, and the runout front.
+DepositCurves curves_of(const JobSpec& spec, const std::vector<Parcel>& parcels) {
+  double d_max = 0.0;
+  for (const SpeciesSpec& s : spec.species) d_max = std::max(d_max, s.diameter_max_m);
   DepositCurves out;
   if (parcels.empty()) {
     out.x_m = {0.0, spec.observables.deposit_bin_width_m};
@@ -143,6 +150,12 @@ DepositCurves standin_run(const JobSpec& spec, const StandinOptions& options) {
   while (k + 1 < parcels.size() && parcels[k + 1].x_m - parcels[k].x_m <= 2.0 * d_max) ++k;
   out.runout_m = parcels[k].x_m;
   return out;
+}
+
+}  // namespace
+
+DepositCurves standin_run(const JobSpec& spec, const StandinOptions& options) {
+  return curves_of(spec, run_parcels(spec, options));
 }
 
 Simulator standin_simulator(StandinOptions options) {
