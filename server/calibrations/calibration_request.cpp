@@ -76,6 +76,135 @@ std::int64_t integer_at(const json& body, const std::string& key, std::int64_t l
   return it->get<std::int64_t>();
 }
 
+// /name: the given name, else one from the experiment.
+std::string name_at(const json& body, const calibrate::MeasuredExperiment& experiment, std::int64_t experiment_id,
+                    FieldErrors& errors) {
+  std::string name = "calibration against " + (experiment.name.empty() ? "experiment " + std::to_string(experiment_id) : experiment.name);
+  if (const auto it = body.find("name"); it != body.end()) {
+    if (!it->is_string() || it->get_ref<const std::string&>().empty() || it->get_ref<const std::string&>().size() > 200)
+      errors.push_back({"/name", "must be a string of 1 to 200 characters"});
+    else
+      name = it->get<std::string>();
+  }
+  return name;
+}
+
+// /candidates: ids of the candidate library, each kept once in the given order (absent: all).
+void candidates_at(const json& body, std::vector<std::string>& candidates, FieldErrors& errors) {
+  const auto it = body.find("candidates");
+  if (it == body.end()) return;
+  if (!it->is_array()) {
+    errors.push_back({"/candidates", "must be an array of candidate ids"});
+    return;
+  }
+  const std::vector<calibrate::Candidate> library = calibrate::candidate_library();
+  std::string ids;
+  for (const calibrate::Candidate& c : library) ids += (ids.empty() ? "" : ", ") + c.id;
+  std::set<std::string> seen;
+  for (std::size_t k = 0; k < it->size(); ++k) {
+    const json& c = (*it)[k];
+    const std::string pointer = "/candidates/" + std::to_string(k);
+    if (!c.is_string()) {
+      errors.push_back({pointer, "must be a candidate id (one of " + ids + ")"});
+      continue;
+    }
+    const std::string id = c.get<std::string>();
+    bool found = false;
+    for (const calibrate::Candidate& l : library) found = found || l.id == id;
+    if (!found) errors.push_back({pointer, "unknown candidate '" + id + "' (known: " + ids + ")"});
+    else if (seen.insert(id).second) candidates.push_back(id);
+  }
+}
+
+// /probe_multiples: 1 to 8 positive numbers (absent: the workflow's default).
+void probe_multiples_at(const json& body, std::vector<double>& multiples, FieldErrors& errors) {
+  const auto it = body.find("probe_multiples");
+  if (it == body.end()) return;
+  if (!it->is_array() || it->empty() || it->size() > 8) {
+    errors.push_back({"/probe_multiples", "must be an array of 1 to 8 positive numbers (probe steps)"});
+    return;
+  }
+  multiples.clear();
+  for (std::size_t k = 0; k < it->size(); ++k) {
+    const json& m = (*it)[k];
+    if (!m.is_number() || !(m.get<double>() > 0.0) || !std::isfinite(m.get<double>()))
+      errors.push_back({"/probe_multiples/" + std::to_string(k), "must be a positive number"});
+    else
+      multiples.push_back(m.get<double>());
+  }
+}
+
+// /default_noise: positive numbers overriding members of the workflow's default noise.
+void default_noise_at(const json& body, calibrate::DefaultNoise& noise, FieldErrors& errors) {
+  const auto it = body.find("default_noise");
+  if (it == body.end()) return;
+  if (!it->is_object()) {
+    errors.push_back({"/default_noise", "must be an object {quantile_m, runout_m, tail_percent}"});
+    return;
+  }
+  for (const auto& [key, value] : it->items()) {
+    double* target = key == "quantile_m"     ? &noise.quantile_m
+                     : key == "runout_m"     ? &noise.runout_m
+                     : key == "tail_percent" ? &noise.tail_percent
+                                             : nullptr;
+    if (!target) errors.push_back({"/default_noise/" + key, "unknown member"});
+    else if (!value.is_number() || !(value.get<double>() > 0.0) || !std::isfinite(value.get<double>()))
+      errors.push_back({"/default_noise/" + key, "must be a positive number"});
+    else
+      *target = value.get<double>();
+  }
+}
+
+// /holdouts: at most 8 {experiment_id, base}, into `in.holdouts`; returns their normalised form.
+json holdouts_at(const json& body, const ExperimentLookup& lookup, CalibrationInputs& in, FieldErrors& errors) {
+  json holdouts = json::array();
+  const auto it = body.find("holdouts");
+  if (it == body.end()) return holdouts;
+  if (!it->is_array() || it->size() > 8) {
+    errors.push_back({"/holdouts", "must be an array of at most 8 {experiment_id, base}"});
+    return holdouts;
+  }
+  for (std::size_t k = 0; k < it->size(); ++k) {
+    const json& h = (*it)[k];
+    const std::string pointer = "/holdouts/" + std::to_string(k);
+    if (!h.is_object()) {
+      errors.push_back({pointer, "must be an object {experiment_id, base}"});
+      continue;
+    }
+    for (const auto& [key, value] : h.items())
+      if (key != "experiment_id" && key != "base") errors.push_back({pointer + "/" + key, "unknown member"});
+    std::int64_t hid = 0;
+    auto e = experiment_at(h, "experiment_id", pointer + "/experiment_id", lookup, errors, hid);
+    auto s = spec_at(h, "base", pointer + "/base", errors);
+    if (e && s) {
+      in.holdouts.push_back({*e, *s});
+      holdouts.push_back({{"experiment_id", hid}, {"base", to_json(*s)}});
+    }
+  }
+  return holdouts;
+}
+
+// The request with every default written out.
+json normalised_request(const std::string& name, std::int64_t experiment_id, const CalibrationInputs& in,
+                        const json& holdouts) {
+  const calibrate::WorkflowOptions& o = in.options;
+  return {{"name", name},
+          {"experiment_id", experiment_id},
+          {"base", to_json(in.base)},
+          {"candidates", o.candidates},
+          {"seeds", o.seeds},
+          {"first_seed", o.first_seed},
+          {"validation_seed", o.validation_seed},
+          {"probe_multiples", o.probe_multiples},
+          {"design_levels", o.design_levels},
+          {"existing_levels", o.existing_levels},
+          {"default_noise",
+           {{"quantile_m", o.default_noise.quantile_m},
+            {"runout_m", o.default_noise.runout_m},
+            {"tail_percent", o.default_noise.tail_percent}}},
+          {"holdouts", holdouts}};
+}
+
 Parsed parse(const json& body, const ExperimentLookup& lookup) {
   Parsed p;
   FieldErrors& errors = p.errors;
@@ -94,115 +223,19 @@ Parsed parse(const json& body, const ExperimentLookup& lookup) {
   if (auto e = experiment_at(body, "experiment_id", "/experiment_id", lookup, errors, experiment_id)) in.experiment = *e;
   if (auto s = spec_at(body, "base", "/base", errors)) in.base = *s;
   p.experiment_name = in.experiment.name;
-
-  std::string name = "calibration against " + (in.experiment.name.empty() ? "experiment " + std::to_string(experiment_id) : in.experiment.name);
-  if (const auto it = body.find("name"); it != body.end()) {
-    if (!it->is_string() || it->get_ref<const std::string&>().empty() || it->get_ref<const std::string&>().size() > 200)
-      errors.push_back({"/name", "must be a string of 1 to 200 characters"});
-    else
-      name = it->get<std::string>();
-  }
+  const std::string name = name_at(body, in.experiment, experiment_id, errors);
 
   calibrate::WorkflowOptions& o = in.options;
-  if (const auto it = body.find("candidates"); it != body.end()) {
-    if (!it->is_array()) {
-      errors.push_back({"/candidates", "must be an array of candidate ids"});
-    } else {
-      const std::vector<calibrate::Candidate> library = calibrate::candidate_library();
-      std::string ids;
-      for (const calibrate::Candidate& c : library) ids += (ids.empty() ? "" : ", ") + c.id;
-      std::set<std::string> seen;
-      for (std::size_t k = 0; k < it->size(); ++k) {
-        const json& c = (*it)[k];
-        const std::string pointer = "/candidates/" + std::to_string(k);
-        if (!c.is_string()) {
-          errors.push_back({pointer, "must be a candidate id (one of " + ids + ")"});
-          continue;
-        }
-        const std::string id = c.get<std::string>();
-        bool found = false;
-        for (const calibrate::Candidate& l : library) found = found || l.id == id;
-        if (!found) errors.push_back({pointer, "unknown candidate '" + id + "' (known: " + ids + ")"});
-        else if (seen.insert(id).second) o.candidates.push_back(id);
-      }
-    }
-  }
+  candidates_at(body, o.candidates, errors);
   o.seeds = static_cast<std::size_t>(integer_at(body, "seeds", 2, 32, 6, errors));
   o.first_seed = static_cast<std::uint64_t>(integer_at(body, "first_seed", 0, 1LL << 53, 1001, errors));
   o.validation_seed = static_cast<std::uint64_t>(integer_at(body, "validation_seed", 0, 1LL << 53, 9001, errors));
   o.design_levels = static_cast<std::size_t>(integer_at(body, "design_levels", 2, 9, 5, errors));
   o.existing_levels = static_cast<std::size_t>(integer_at(body, "existing_levels", 1, 5, 3, errors));
-  if (const auto it = body.find("probe_multiples"); it != body.end()) {
-    if (!it->is_array() || it->empty() || it->size() > 8) {
-      errors.push_back({"/probe_multiples", "must be an array of 1 to 8 positive numbers (probe steps)"});
-    } else {
-      o.probe_multiples.clear();
-      for (std::size_t k = 0; k < it->size(); ++k) {
-        const json& m = (*it)[k];
-        if (!m.is_number() || !(m.get<double>() > 0.0) || !std::isfinite(m.get<double>()))
-          errors.push_back({"/probe_multiples/" + std::to_string(k), "must be a positive number"});
-        else
-          o.probe_multiples.push_back(m.get<double>());
-      }
-    }
-  }
-  if (const auto it = body.find("default_noise"); it != body.end()) {
-    if (!it->is_object()) {
-      errors.push_back({"/default_noise", "must be an object {quantile_m, runout_m, tail_percent}"});
-    } else {
-      for (const auto& [key, value] : it->items()) {
-        double* target = key == "quantile_m"     ? &o.default_noise.quantile_m
-                         : key == "runout_m"     ? &o.default_noise.runout_m
-                         : key == "tail_percent" ? &o.default_noise.tail_percent
-                                                 : nullptr;
-        if (!target) errors.push_back({"/default_noise/" + key, "unknown member"});
-        else if (!value.is_number() || !(value.get<double>() > 0.0) || !std::isfinite(value.get<double>()))
-          errors.push_back({"/default_noise/" + key, "must be a positive number"});
-        else
-          *target = value.get<double>();
-      }
-    }
-  }
-  json holdouts = json::array();
-  if (const auto it = body.find("holdouts"); it != body.end()) {
-    if (!it->is_array() || it->size() > 8) {
-      errors.push_back({"/holdouts", "must be an array of at most 8 {experiment_id, base}"});
-    } else {
-      for (std::size_t k = 0; k < it->size(); ++k) {
-        const json& h = (*it)[k];
-        const std::string pointer = "/holdouts/" + std::to_string(k);
-        if (!h.is_object()) {
-          errors.push_back({pointer, "must be an object {experiment_id, base}"});
-          continue;
-        }
-        for (const auto& [key, value] : h.items())
-          if (key != "experiment_id" && key != "base") errors.push_back({pointer + "/" + key, "unknown member"});
-        std::int64_t hid = 0;
-        auto e = experiment_at(h, "experiment_id", pointer + "/experiment_id", lookup, errors, hid);
-        auto s = spec_at(h, "base", pointer + "/base", errors);
-        if (e && s) {
-          in.holdouts.push_back({*e, *s});
-          holdouts.push_back({{"experiment_id", hid}, {"base", to_json(*s)}});
-        }
-      }
-    }
-  }
-  if (!errors.empty()) return p;
-  p.normalised = {{"name", name},
-                  {"experiment_id", experiment_id},
-                  {"base", to_json(in.base)},
-                  {"candidates", o.candidates},
-                  {"seeds", o.seeds},
-                  {"first_seed", o.first_seed},
-                  {"validation_seed", o.validation_seed},
-                  {"probe_multiples", o.probe_multiples},
-                  {"design_levels", o.design_levels},
-                  {"existing_levels", o.existing_levels},
-                  {"default_noise",
-                   {{"quantile_m", o.default_noise.quantile_m},
-                    {"runout_m", o.default_noise.runout_m},
-                    {"tail_percent", o.default_noise.tail_percent}}},
-                  {"holdouts", holdouts}};
+  probe_multiples_at(body, o.probe_multiples, errors);
+  default_noise_at(body, o.default_noise, errors);
+  const json holdouts = holdouts_at(body, lookup, in, errors);
+  if (errors.empty()) p.normalised = normalised_request(name, experiment_id, in, holdouts);
   return p;
 }
 
