@@ -9,7 +9,8 @@
 namespace scree {
 
 // Bytes of the well-formed sequence that starts at text[at]: 1 to 4, or 0 when the byte there
-// cannot start one or its continuation bytes are missing (truncated or invalid text).
+// cannot start one, its continuation bytes are missing (truncated or invalid text), or it would
+// encode an overlong form, a UTF-16 surrogate or a code point beyond U+10FFFF (Unicode table 3-7).
 std::size_t utf8_sequence_at(std::string_view text, std::size_t at);
 
 // Number of code points: every byte that is not a continuation byte counts once.
