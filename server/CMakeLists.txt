@@ -57,6 +57,7 @@ add_library(scree_server_lib STATIC
   ${SCREE_EMBEDDED_CPP}
   ${SCREE_WEB_ASSETS_CPP}
   http/message.cpp
+  http/beast_message.cpp
   http/url.cpp
   http/problem.cpp
   http/router.cpp

@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
+#include "http/beast_message.hpp"
 #include "http/problem.hpp"
-#include "http/url.hpp"
 
 namespace scree::server {
 
@@ -33,24 +33,6 @@ struct HttpServer::State {
 };
 
 namespace {
-
-using BeastResponse = http::response<http::string_body>;
-
-BeastResponse to_beast(const Response& r, unsigned version, bool keep_alive, bool head) {
-  BeastResponse res{static_cast<http::status>(r.status), version};
-  res.set(http::field::server, "scree-server");
-  if (!r.content_type.empty()) res.set(http::field::content_type, r.content_type);
-  for (const auto& [name, value] : r.headers) res.set(name, value);
-  res.keep_alive(keep_alive);
-  res.body() = r.body;
-  res.prepare_payload();
-  if (head) {
-    const auto length = res.body().size();
-    res.body().clear();
-    res.content_length(length);
-  }
-  return res;
-}
 
 class Session : public std::enable_shared_from_this<Session> {
  public:
@@ -92,25 +74,15 @@ class Session : public std::enable_shared_from_this<Session> {
       return;
     }
     auto& req = parser_->get();
-    Request r;
-    r.method = std::string(req.method_string());
-    for (const auto& field : req) {
-      std::string name(field.name_string());
-      for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      auto [it, inserted] = r.headers.emplace(name, std::string(field.value()));
-      if (!inserted) it->second += ", " + std::string(field.value());
-    }
-    r.body = std::move(req.body());
     const bool keep_alive = req.keep_alive();
     const unsigned version = req.version();
     const bool head = req.method() == http::verb::head;
-    auto target = parse_target(req.target());
-    if (!target) {
+    auto parsed = from_beast(req);
+    if (!parsed) {
       send(problem(400, "Bad Request", "malformed request target"), version, false, head);
       return;
     }
-    r.path = std::move(target->path);
-    r.query = std::move(target->query);
+    Request r = std::move(*parsed);
     if (req.method() == http::verb::get || head) {
       send(handle(r), version, keep_alive, head);
       return;
