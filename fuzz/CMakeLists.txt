@@ -1,0 +1,55 @@
+# Fuzz targets (docs/reliability.md, "Fuzzing and sanitizers"). The targets' functions are a
+# library built with any compiler (the seed-replay test, tests/fuzz, runs them on the committed
+# corpora); with SCREE_FUZZ=ON and clang each also becomes a libFuzzer program, scree_fuzz_<name>.
+# deploy/fuzz.sh configures such a build (build-fuzz) and runs them.
+# One library per target, each with only what it fuzzes (the light targets build and run
+# without waiting for the server), and scree_fuzz_targets with them all.
+add_library(scree_fuzz_check STATIC fuzz_check.cpp)
+target_include_directories(scree_fuzz_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(scree_fuzz_check PUBLIC scree_core nlohmann_json::nlohmann_json)
+set(SCREE_FUZZ_TARGETS job_spec experiment calibration_request url_router checkpoint utf8 http)
+set(scree_fuzz_deps_utf8 scree_core)
+set(scree_fuzz_deps_job_spec scree_spec)
+set(scree_fuzz_deps_checkpoint scree_scenario)
+set(scree_fuzz_deps_experiment scree_server_lib scree_calibrate scree_report)
+set(scree_fuzz_deps_calibration_request scree_server_lib)
+set(scree_fuzz_deps_url_router scree_server_lib)
+set(scree_fuzz_deps_http scree_server_lib)
+add_library(scree_fuzz_targets INTERFACE)
+foreach(target ${SCREE_FUZZ_TARGETS})
+  add_library(scree_fuzz_${target}_target STATIC ${target}_fuzz.cpp)
+  target_link_libraries(scree_fuzz_${target}_target PUBLIC scree_fuzz_check ${scree_fuzz_deps_${target}})
+  target_link_libraries(scree_fuzz_targets INTERFACE scree_fuzz_${target}_target)
+endforeach()
+
+if(SCREE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SCREE_FUZZ needs clang (libFuzzer); configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # url_router and experiment compile the few server files they fuzz themselves: they build
+  # without waiting for the whole server library.
+  set(server ${PROJECT_SOURCE_DIR}/server)
+  set(scree_fuzz_light_url_router url_router_fuzz.cpp ${server}/http/url.cpp ${server}/http/router.cpp ${server}/http/message.cpp)
+  set(scree_fuzz_light_experiment experiment_fuzz.cpp ${server}/api/experiment_validation.cpp)
+  set(scree_fuzz_light_deps_experiment scree_calibrate scree_report scree_spec)
+  foreach(target ${SCREE_FUZZ_TARGETS})
+    if(DEFINED scree_fuzz_light_${target})
+      add_executable(scree_fuzz_${target} libfuzzer_main.cpp ${scree_fuzz_light_${target}})
+      target_include_directories(scree_fuzz_${target} PRIVATE ${server})
+      target_link_libraries(scree_fuzz_${target} PRIVATE scree_fuzz_check ${scree_fuzz_light_deps_${target}})
+    else()
+      add_executable(scree_fuzz_${target} libfuzzer_main.cpp)
+      target_link_libraries(scree_fuzz_${target} PRIVATE scree_fuzz_${target}_target)
+    endif()
+    target_compile_definitions(scree_fuzz_${target} PRIVATE SCREE_FUZZ_TARGET=${target})
+    target_link_options(scree_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  add_custom_target(scree_fuzz_all)
+  foreach(target ${SCREE_FUZZ_TARGETS})
+    add_dependencies(scree_fuzz_all scree_fuzz_${target})
+  endforeach()
+endif()
+
+if(SCREE_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${CMAKE_BINARY_DIR}/tests/fuzz)
+endif()
