@@ -14,6 +14,10 @@ TEST(SvgText, DropsWhatXmlForbids) {
   EXPECT_EQ(escape_xml(std::string("a\x01" "b\tc")), "ab\tc");
   EXPECT_EQ(escape_xml(std::string("x\xFFy")), "x?y");      // not UTF-8
   EXPECT_EQ(escape_xml(std::string("x\xCE")), "x?");        // truncated sequence
+  // A UTF-16 surrogate in UTF-8 form (ill-formed; an XML parser refuses the document) and an
+  // overlong '/' (found by fuzz/utf8_fuzz.cpp: utf8_sequence_at took both as characters).
+  EXPECT_EQ(escape_xml(std::string("x\xED\xA0\x80y")), "x???y");
+  EXPECT_EQ(escape_xml(std::string("\xE0\x80\xAF")), "???");
 }
 
 TEST(SvgText, FixedFormatting) {
