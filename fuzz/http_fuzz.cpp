@@ -86,7 +86,13 @@ void check_wire(const BeastResponse& res, bool head) {
   parser.skip(head);
   parser.body_limit(std::uint64_t{1} << 32);
   boost::beast::error_code ec;
-  const std::size_t used = parser.put(boost::asio::buffer(bytes), ec);
+  // put() stops after the header (and after each body piece): feed it until it is done.
+  std::size_t used = 0;
+  while (!ec && !parser.is_done() && used < bytes.size()) {
+    const std::size_t n = parser.put(boost::asio::buffer(bytes.data() + used, bytes.size() - used), ec);
+    if (n == 0) break;
+    used += n;
+  }
   if (!ec && !parser.is_done()) parser.put_eof(ec);
   check(!ec && parser.is_done(), "the serialized answer does not parse as an HTTP response: " + ec.message());
   check(used == bytes.size(), "the serialized answer has bytes after the response");

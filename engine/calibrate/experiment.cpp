@@ -1,4 +1,5 @@
 #include "calibrate/experiment.hpp"
+#include "core/json_pointer.hpp"
 
 #include <cmath>
 
@@ -39,7 +40,7 @@ std::optional<DepositCurves> parse_deposit(const nlohmann::json* d, const std::s
   } else {
     if (!curves->contains("all")) errors.push_back({pointer + "/cumulative_percent/all", "required"});
     for (const auto& [name, c] : curves->items()) {
-      const std::string cp = pointer + "/cumulative_percent/" + name;
+      const std::string cp = child_pointer(pointer + "/cumulative_percent", name);
       if (!c.is_array() || (x != d->end() && x->is_array() && c.size() != x->size())) {
         errors.push_back({cp, "must be an array as long as x_m"});
         continue;
@@ -71,7 +72,11 @@ ExperimentParse parse_experiment(const nlohmann::json& doc) {
     return result;
   }
   MeasuredExperiment e;
-  e.name = doc.value("name", std::string("experiment"));
+  e.name = "experiment";
+  if (const auto name = doc.find("name"); name != doc.end()) {
+    if (name->is_string()) e.name = name->get<std::string>();
+    else result.errors.push_back({"/name", "must be a string"});
+  }
   const auto deposit = doc.find("deposit");
   auto d = parse_deposit(deposit == doc.end() ? nullptr : &*deposit, "/deposit", result.errors);
   const auto runout = doc.find("runout_m");

@@ -1,4 +1,5 @@
 #include "api/experiment_validation.hpp"
+#include "core/json_pointer.hpp"
 
 #include <cmath>
 #include <set>
@@ -33,7 +34,7 @@ void check_deposit(const nlohmann::json& d, const std::string& at, const std::se
     return;
   }
   for (const auto& [k, v] : d.items())
-    if (k != "x_m" && k != "cumulative_percent") errors.push_back({at + "/" + k, "is not a deposit field"});
+    if (k != "x_m" && k != "cumulative_percent") errors.push_back({child_pointer(at, k), "is not a deposit field"});
   std::size_t n = 0;
   if (!d.contains("x_m")) {
     errors.push_back({at + "/x_m", "is required"});
@@ -60,7 +61,7 @@ void check_deposit(const nlohmann::json& d, const std::string& at, const std::se
   }
   if (!cum.contains("all")) errors.push_back({at + "/cumulative_percent/all", "is required"});
   for (const auto& [name, curve] : cum.items()) {
-    const std::string p = at + "/cumulative_percent/" + name;
+    const std::string p = child_pointer(at + "/cumulative_percent", name);
     if (name != "all" && !species.count(name)) {
       errors.push_back({p, "is neither 'all' nor a species of this experiment"});
       continue;
@@ -90,7 +91,7 @@ FieldErrors validate_experiment(const nlohmann::json& doc) {
   static const std::set<std::string> kKeys = {"$schema", "name",     "lab",     "date",  "material", "flume",
                                               "species", "deposit",  "runout_m", "repeats", "notes",  "photos"};
   for (const auto& [k, v] : doc.items())
-    if (!kKeys.count(k)) errors.push_back({"/" + k, "is not an experiment field"});
+    if (!kKeys.count(k)) errors.push_back({child_pointer("", k), "is not an experiment field"});
   check_string(doc, "name", errors);
   check_string(doc, "lab", errors);
   if (!doc.contains("date")) errors.push_back({"/date", "is required"});

@@ -1,4 +1,5 @@
 #include "calibrations/calibration_request.hpp"
+#include "core/json_pointer.hpp"
 
 #include <cmath>
 #include <set>
@@ -147,7 +148,7 @@ void default_noise_at(const json& body, calibrate::DefaultNoise& noise, FieldErr
                      : key == "runout_m"     ? &noise.runout_m
                      : key == "tail_percent" ? &noise.tail_percent
                                              : nullptr;
-    if (!target) errors.push_back({"/default_noise/" + key, "unknown member"});
+    if (!target) errors.push_back({child_pointer("/default_noise", key), "unknown member"});
     else if (!value.is_number() || !(value.get<double>() > 0.0) || !std::isfinite(value.get<double>()))
       errors.push_back({"/default_noise/" + key, "must be a positive number"});
     else
@@ -172,7 +173,7 @@ json holdouts_at(const json& body, const ExperimentLookup& lookup, CalibrationIn
       continue;
     }
     for (const auto& [key, value] : h.items())
-      if (key != "experiment_id" && key != "base") errors.push_back({pointer + "/" + key, "unknown member"});
+      if (key != "experiment_id" && key != "base") errors.push_back({child_pointer(pointer, key), "unknown member"});
     std::int64_t hid = 0;
     auto e = experiment_at(h, "experiment_id", pointer + "/experiment_id", lookup, errors, hid);
     auto s = spec_at(h, "base", pointer + "/base", errors);
@@ -216,7 +217,7 @@ Parsed parse(const json& body, const ExperimentLookup& lookup) {
                                               "seeds",          "first_seed",      "validation_seed", "probe_multiples",
                                               "design_levels",  "existing_levels", "default_noise",  "holdouts"};
   for (const auto& [key, value] : body.items())
-    if (!known.contains(key)) errors.push_back({"/" + key, "unknown member"});
+    if (!known.contains(key)) errors.push_back({child_pointer("", key), "unknown member"});
 
   CalibrationInputs& in = p.inputs;
   std::int64_t experiment_id = 0;
