@@ -4,6 +4,10 @@
 Inputs: a Scree job spec (docs/job-spec.md) and the settled state Scree wrote at the gate opening
 (`scree-sim run JOB.json --out R.json --state-out STATE.json`, format in
 engine/scenario/settled_state.hpp). Both codes then start from the very same grains.
+With --whole-run the state is the unsettled fill instead (the same command with
+run.settle_max_time_s = 0) and the deck does the whole job as scree-sim run does: settling behind
+the gate (a primitive plane wall, removed when it opens) until the spec's run.settle_at_rest rule
+holds, then the flow until run.at_rest holds (bench/paper-time-to-solution).
 
 Output directory:
   in.flow          the input script (run it from that directory: liggghts -in in.flow)
