@@ -33,7 +33,14 @@ TEST(DemEndToEnd, HiddenRollingResistanceIsCalibratedWithinItsIntervalAndTheW1Ga
   weighing.grid_first_m = -0.1;
   weighing.grid_last_m = 1.0;
   weighing.runout_sd_m = 0.01;
-  const MeasuredExperiment measured = testing::weigh(dem(truth), weighing, 777, "reduced flume, hidden rolling");
+  // Weighed as the simulated curves are, in percent of the released mass: renormalised to the
+  // mass on the grid, the "measurement" sits above every simulated curve by the share that left
+  // the channel or lies beyond the grid, a misfit no candidate can close.
+  weighing.percent_of_released = true;
+  const DepositCurves truth_curves = dem(truth);
+  std::cout << "truth: " << truth_curves.cumulative_percent.at("all").back() << " % of the released mass at x = "
+            << truth_curves.x_m.back() << " m\n";
+  const MeasuredExperiment measured = testing::weigh(truth_curves, weighing, 777, "reduced flume, hidden rolling");
 
   WorkflowOptions options;
   // Cohesion is left out: on a flat base a sticky contact stops rolling grains much as rolling

@@ -24,6 +24,10 @@ struct MeasurementNoise {
   double grid_first_m = 0.2, grid_last_m = 3.0;  // right edges of the weighing bins
   double weighing_relative = 0.02;               // sd of each bin's weighed mass, relative
   double runout_sd_m = 0.03;
+  // Percent of the released mass (the lab knows what it released; grains that left or lie beyond
+  // the grid count as mass beyond its last edge), as the simulated curves are
+  // (calibrate/result_curves.hpp); false: percent of the mass weighed on the grid.
+  bool percent_of_released = false;
 };
 
 // Weighs a simulated deposit the way the lab does: masses per bin on the measuring grid from the
@@ -46,7 +50,8 @@ inline MeasuredExperiment weigh(const DepositCurves& sim, const MeasurementNoise
     double run = 0.0;
     for (std::size_t k = 0; k < at.size(); ++k) {
       run += bins[k];
-      cum[k] = total > 0.0 ? std::min(100.0, 100.0 * run / total) : 0.0;
+      if (noise.percent_of_released) cum[k] = std::min(100.0, run);
+      else cum[k] = total > 0.0 ? std::min(100.0, 100.0 * run / total) : 0.0;
     }
     e.deposit.cumulative_percent[curve] = cum;
   }
