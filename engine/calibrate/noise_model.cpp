@@ -134,6 +134,38 @@ double pair_gain(const Eigen::VectorXd& a1, const Eigen::VectorXd& a2, const Eig
 
 }  // namespace
 
+double predictive_critical(const NoiseModel& noise, double level, std::size_t replicates, std::uint64_t seed) {
+  const Eigen::Index n = noise.covariance.rows();
+  const std::size_t k_seeds = noise.seeds, r_rep = noise.repeats;
+  if (replicates == 0 || k_seeds < 2 || n == 0) return chi2_quantile(static_cast<double>(n), level);
+  const Eigen::MatrixXd seed_root = covariance_root(noise.seed_covariance);
+  const bool has_repeats = r_rep >= 2 && noise.repeat_covariance.size() > 0;
+  const Eigen::MatrixXd repeat_root = has_repeats ? covariance_root(noise.repeat_covariance) : Eigen::MatrixXd();
+  const Eigen::VectorXd fixed_sd = noise.fixed_variance.cwiseMax(0.0).cwiseSqrt();
+  Rng rng(seed * 0x2545f4914f6cdd1dULL + 91);
+  auto draw = [&](const Eigen::MatrixXd& root) {
+    Eigen::VectorXd g(n);
+    for (Eigen::Index i = 0; i < n; ++i) g[i] = standard_normal(rng);
+    return Eigen::VectorXd(root * g);
+  };
+  std::vector<double> t(replicates);
+  Eigen::MatrixXd seeds(static_cast<Eigen::Index>(k_seeds), n), reps(static_cast<Eigen::Index>(has_repeats ? r_rep : 0), n);
+  for (std::size_t b = 0; b < replicates; ++b) {
+    for (std::size_t k = 0; k < k_seeds; ++k) seeds.row(static_cast<Eigen::Index>(k)) = draw(seed_root).transpose();
+    Eigen::VectorXd measured = draw(seed_root) + fixed_sd.cwiseProduct(draw(Eigen::MatrixXd::Identity(n, n)));
+    Eigen::MatrixXd rep_cov(0, 0);
+    if (has_repeats) {
+      for (std::size_t k = 0; k < r_rep; ++k) reps.row(static_cast<Eigen::Index>(k)) = draw(repeat_root).transpose();
+      rep_cov = shrunk_covariance(reps);
+      measured += draw(repeat_root);
+    }
+    const Eigen::MatrixXd c = assemble_covariance(shrunk_covariance(seeds), k_seeds, rep_cov, noise.fixed_variance);
+    const Eigen::LLT<Eigen::MatrixXd> llt(c);
+    t[b] = Eigen::VectorXd(llt.matrixL().solve(Eigen::VectorXd(measured - seeds.colwise().mean().transpose()))).squaredNorm();
+  }
+  return upper_quantile(std::move(t), level);
+}
+
 NullCalibration calibrate_null(const NoiseModel& noise, const NullModelInput& in) {
   NullCalibration out;
   const Eigen::Index n = noise.covariance.rows();

@@ -94,6 +94,12 @@ struct NullCalibration {
   double gap_mean = 0.0;                     // mean of T_0 (chi^2_n would give n)
 };
 
+// The level quantile of chi2 = |L^-1 (y - mean of K seeds)|^2 when y and the K seeds are drawn from
+// `noise` itself and C is re-estimated from those K seeds as make_noise_model does (a parametric
+// bootstrap, as calibrate_null's T_0): the critical value of a validation whose runs estimate
+// their own spread. `replicates` 0 gives the chi2_n quantile.
+double predictive_critical(const NoiseModel& noise, double level, std::size_t replicates, std::uint64_t seed);
+
 NullCalibration calibrate_null(const NoiseModel& noise, const NullModelInput& in);
 
 // Upper quantile of chi-square with `dof` degrees of freedom at level `level` (e.g. 0.95), exact

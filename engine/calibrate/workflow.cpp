@@ -50,6 +50,8 @@ ObservableLayout layout_for(const MeasuredExperiment& e, const JobSpec& base) {
   std::vector<std::string> curves = {"all"};
   std::string coarse;
   double coarse_d = -1.0;
+  // One species: its curve is the all-mass curve; counted twice, every gap would weigh double.
+  if (base.species.size() < 2) return make_layout(e.deposit.x_m, curves, coarse);
   for (const SpeciesSpec& s : base.species) {
     if (!e.deposit.cumulative_percent.contains(s.name)) continue;
     curves.push_back(s.name);
@@ -444,25 +446,32 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
   struct Validation {
     std::vector<DepositCurves> runs;
     Eigen::VectorXd mean;
-    double chi2 = 0.0, critical = 0.0;
+    double chi2 = 0.0, critical = 0.0, refute = 0.0;  // critical at options.level, refute at 99 %
   };
   const auto validate = [&](const JobSpec& spec, const std::vector<const Candidate*>& effects_in) {
     Validation v;
     v.runs = sims.run(with_seeds(spec, rep.validation_seeds));
-    v.mean = observe_all(layout, v.runs).colwise().mean().transpose();
-    v.chi2 = noise.whiten(Eigen::VectorXd(rep.measured - v.mean)).squaredNorm();
-    const double k_fit = static_cast<double>(existing.size() + effects_in.size());
-    v.critical = chi2_quantile(static_cast<double>(n) - k_fit, options.level);
+    const Eigen::MatrixXd y_val = observe_all(layout, v.runs);
+    v.mean = y_val.colwise().mean().transpose();
+    // Judged against the spread of the fitted model's own runs (its predictive distribution at
+    // the calibrated values), not the baseline's: where the baseline's runs are censored (their
+    // front beyond the grid) or pinned, their spread is far smaller than the calibrated model's,
+    // and the right model would fail its own validation (issue 15: x95 at 8 sigma of the
+    // baseline's spread, 1.6 of its own).
+    const NoiseModel at_fit = make_noise_model(y_val, y_repeats, sigma_default);
+    v.chi2 = at_fit.whiten(Eigen::VectorXd(rep.measured - v.mean)).squaredNorm();
+    // Its critical values: the same statistic's quantiles when the fitted model is the truth and
+    // its K runs estimate the covariance (predictive_critical); effects_in only labels the fit.
+    (void)effects_in;
     if (sel.calibrated_null) {
-      std::vector<std::size_t> fitted;
-      for (const Candidate* c : effects_in)
-        for (std::size_t k = 0; k < missing.size(); ++k)
-          if (missing[k].candidate == c) fitted.push_back(k);
-      if (fitted.empty()) v.critical = in.null.existing_critical;
-      else if (fitted.size() == 1) v.critical = in.null.single_critical[fitted[0]];
-      else
-        v.critical = in.null.pair_critical(static_cast<Eigen::Index>(std::min(fitted[0], fitted[1])),
-                                           static_cast<Eigen::Index>(std::max(fitted[0], fitted[1])));
+      v.critical = predictive_critical(at_fit, options.level, in.null.replicates, options.first_seed);
+      // The refutation of re-tuned existing parameters keeps the screen's null of the existing
+      // fit (its 99 % point, with the fitted dof): the predictive quantile has none fitted.
+      v.refute = in.null.existing_refute_critical;
+    } else {
+      const double k_fit = static_cast<double>(existing.size() + effects_in.size());
+      v.critical = chi2_quantile(static_cast<double>(n) - k_fit, options.level);
+      v.refute = chi2_quantile(static_cast<double>(n) - k_fit, 0.99);
     }
     return v;
   };
@@ -556,8 +565,7 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
     // calibrated and validated on the same fresh seeds, and named when it validates and
     // improves significantly on the re-tuned spec (the nested test's critical value); when
     // neither validates, nothing in the model or the library closes the gap.
-    const double refute = sel.calibrated_null ? in.null.existing_refute_critical
-                                              : chi2_quantile(static_cast<double>(n - in.existing.cols()), 0.99);
+    const double refute = v.refute;
     if (rep.kind == VerdictKind::calibration_drift && v.chi2 > refute) {
       const CandidateScore* top = !sel.singles.empty() && sel.singles.front().admissible ? &sel.singles.front() : nullptr;
       std::optional<Validation> vc;
@@ -600,15 +608,15 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
           stage("validation");
           vr = validate(calibrated, {});
         }
-        if (vr && vr->chi2 <= refute) {
+        if (vr && vr->chi2 <= vr->refute) {
           rep.reason = "the linearly re-tuned existing parameters did not validate; re-fitting " + refit_id +
                        " on the simulator's own response does (chi2 " + std::to_string(vr->chi2) + " <= " +
-                       std::to_string(refute) + ")";
+                       std::to_string(vr->refute) + ")";
           v = *vr;
         } else {
           rep.kind = VerdictKind::unexplained;
           rep.reason = "the re-tuned existing parameters do not validate (chi2 " + std::to_string(vr ? vr->chi2 : v.chi2) +
-                       " > " + std::to_string(refute) + ") and no candidate does";
+                       " > " + std::to_string(vr ? vr->refute : refute) + ") and no candidate does";
           if (vr) v = *vr;
         }
       }

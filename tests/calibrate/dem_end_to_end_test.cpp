@@ -22,7 +22,7 @@ JobSpec reduced_flume() {
   return *parsed.spec;
 }
 
-TEST(DemEndToEnd, HiddenRollingResistanceIsCalibratedWithinItsIntervalAndTheW1GapHalves) {
+TEST(DemEndToEnd, HiddenRollingResistanceIsNamedWithinItsIntervalAndTheW1GapHalves) {
   const JobSpec base = reduced_flume();
   const Simulator dem = dem_simulator();
   JobSpec truth = normalised_for_candidates(base);
@@ -62,16 +62,22 @@ TEST(DemEndToEnd, HiddenRollingResistanceIsCalibratedWithinItsIntervalAndTheW1Ga
   SCOPED_TRACE(j["verdict"].dump() + " gap " + j["gap_test"].dump() + " before " + j["gap_before"]["w1_m"].dump() +
                " after " + j["gap_after"]["w1_m"].dump());
   std::cout << "simulations: " << r.simulations << "\nverdict: " << j["verdict"].dump() << "\nW1 (all) before "
-            << j["gap_before"]["w1_m"]["all"].dump() << " after " << j["gap_after"]["w1_m"]["all"].dump() << "\n";
-  // Since the curves count lost grains as mass beyond the channel (result_curves.hpp) this trial's
-  // validation chi2 lies above its critical value and the verdict is `unexplained` with rolling
-  // resistance calibrated (a regression of the naming, noted for issue 15); what must hold either
-  // way: the calibrated effect is rolling resistance, its interval covers the hidden 0.3, and
-  // the W1 gap at least halves.
-  ASSERT_TRUE(r.kind == VerdictKind::named || r.kind == VerdictKind::unexplained) << to_string(r.kind);
-  if (r.kind == VerdictKind::named) {
-    ASSERT_EQ(r.effects, std::vector<std::string>{"rolling_resistance"});
-  }
+            << j["gap_before"]["w1_m"]["all"].dump() << " after " << j["gap_after"]["w1_m"]["all"].dump() << "\n"
+            << "gap test: " << j["gap_test"].dump() << "\nvalidation: " << j["validation"].dump() << "\n";
+  const nlohmann::json& o = j["observables"];
+  for (std::size_t i = 0; i < o["names"].size(); ++i)
+    std::cout << "observable " << o["names"][i].get<std::string>() << ": measured " << o["measured"][i].dump() << " baseline "
+              << o["baseline_mean"][i].dump() << " calibrated " << o["calibrated_mean"][i].dump() << " sigma "
+              << o["sigma"][i].dump() << "\n";
+  for (const auto& c : j["candidates"])
+    std::cout << "candidate " << c["id"].get<std::string>() << ": chi2 " << c["chi2"].dump() << " drop " << c["chi2_drop"].dump()
+              << " fitted " << c["fitted_value"].dump() << " admissible " << c["admissible"].dump() << " fits "
+              << c["fits"].dump() << "\n";
+  // The validation judges the calibrated model against its own runs' spread (workflow.cpp,
+  // validate): against the baseline's, whose fronts are censored at the grid's end, x95 sat at
+  // 8 sigma and the right effect was `unexplained` (issue 15).
+  ASSERT_EQ(r.kind, VerdictKind::named) << r.reason;
+  ASSERT_EQ(r.effects, std::vector<std::string>{"rolling_resistance"});
   ASSERT_FALSE(r.calibrated.empty());
   EXPECT_EQ(r.calibrated.front().id, "rolling_resistance");
   ASSERT_TRUE(r.calibrated.front().interval_lo && r.calibrated.front().interval_hi);
