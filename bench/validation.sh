@@ -7,7 +7,9 @@
 #   bench/validation.sh [RUNS_DIR] [CASES...]      (default RUNS_DIR build/validation, CASES 0 33 67 100)
 #
 # Per case c (seed 1), skipping what RUNS_DIR already holds:
-#   1. the settled tank: scree-sim run examples/paper/phi_c.json --state-out (end_time 0.05 s);
+#   1. the settled tank: scree-sim run examples/paper-liggghts/phi_c.json --state-out (end_time
+#      0.05 s): settled in the reference's own model, so the stand-in measurement does not move
+#      when the calibration does;
 #   2. LIGGGHTS: bench/liggghts/make_liggghts_input.py (the flow deck, run until at rest) and
 #      `liggghts` -> lig_phi_c/final.dump (hours for the fine-grain cases on one core);
 #   3. Scree from the same tank: default/phi_c and preset/phi_c (--state-in, --final-state-out);
@@ -31,7 +33,7 @@ experiments=()
 for c in "${cases[@]}"; do
   state="$runs/state_phi_$c.json"
   if [[ ! -f "$state" ]]; then
-    python3 - "$root/examples/paper/phi_$c.json" "$runs/settle_phi_$c.json" <<'PY'
+    python3 - "$root/examples/paper-liggghts/phi_$c.json" "$runs/settle_phi_$c.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 d["run"]["end_time_s"] = 0.05
@@ -40,10 +42,17 @@ PY
     "$sim" run "$runs/settle_phi_$c.json" --out "$runs/settle_phi_$c.result.json" --state-out "$state" --threads "$threads" --no-tank-cache
   fi
   lig="$runs/lig_phi_$c"
-  if [[ ! -f "$lig/final.dump" ]]; then
+  experiment="$root/examples/experiments/liggghts_phi_$c.json"
+  # The reference: LIGGGHTS's final dump; where RUNS_DIR has none but the experiment document
+  # exists and SCREE_RERUN_LIGGGHTS is unset, that document (its 0.2 m bins) stands in for it
+  # (the fine-grain LIGGGHTS runs take hours on one core).
+  reference="$lig/final.dump"
+  if [[ ! -f "$lig/final.dump" && -f "$experiment" && -z "${SCREE_RERUN_LIGGGHTS:-}" ]]; then
+    reference="$experiment"
+  elif [[ ! -f "$lig/final.dump" ]]; then
     mkdir -p "$lig"
-    python3 "$root/bench/liggghts/make_liggghts_input.py" "$root/examples/paper/phi_$c.json" "$state" --out-dir "$lig" \
-      --flow-time 8 --no-bed-mesh --until-rest 0.01 --check-every 0.1 --min-time 2.0
+    python3 "$root/bench/liggghts/make_liggghts_input.py" "$root/examples/paper-liggghts/phi_$c.json" "$state" --out-dir "$lig" \
+      --flow-time 8 --no-bed-mesh --until-rest 0.12 --check-every 0.1 --min-time 2.0
     (cd "$lig" && liggghts -in in.flow -log log.lammps > out.txt)
   fi
   for model in default preset; do
@@ -53,12 +62,12 @@ PY
     [[ -f "$out.result.json" ]] || "$sim" run "$spec" --state-in "$state" --out "$out.result.json" \
       --final-state-out "$out.final.json" --threads "$threads" --no-tank-cache
   done
-  python3 "$root/bench/liggghts/experiment_from_dump.py" "$root/examples/paper/phi_$c.json" "$lig/final.dump" \
-    --released "$state" --out "$root/examples/experiments/liggghts_phi_$c.json" \
+  [[ $reference == "$experiment" ]] || python3 "$root/bench/liggghts/experiment_from_dump.py" "$root/examples/paper/phi_$c.json" "$lig/final.dump" \
+    --released "$state" --out "$experiment" \
     --name "LIGGGHTS 3.8, paper parameters, phi_L $c %" \
-    --notes "Stand-in measurement (issue 14): LIGGGHTS 3.8.0 run of examples/paper/phi_$c.json with the paper's parameters and model (examples/paper-liggghts), seed 1, the flow from Scree's settled tank; made by bench/validation.sh (make_liggghts_input.py --flow-time 8 --no-bed-mesh --until-rest 0.01 --check-every 0.1 --min-time 2.0; experiment_from_dump.py --released: percent of the released mass)."
-  table_args+=(--case "Φ_L $c %, default" "$root/examples/paper/phi_$c.json" "$runs/default/phi_$c.final.json" "$lig/final.dump")
-  table_args+=(--case "Φ_L $c %, preset" "$root/examples/paper-liggghts/phi_$c.json" "$runs/preset/phi_$c.final.json" "$lig/final.dump")
+    --notes "Stand-in measurement (issue 14): LIGGGHTS 3.8.0 run of examples/paper/phi_$c.json with the paper's parameters and model (examples/paper-liggghts), seed 1, the flow from Scree's settled tank; made by bench/validation.sh (make_liggghts_input.py --flow-time 8 --no-bed-mesh --until-rest 0.12 --check-every 0.1 --min-time 2.0; experiment_from_dump.py --released: percent of the released mass)."
+  table_args+=(--case "Φ_L $c %, default" "$root/examples/paper/phi_$c.json" "$runs/default/phi_$c.final.json" "$reference")
+  table_args+=(--case "Φ_L $c %, preset" "$root/examples/paper-liggghts/phi_$c.json" "$runs/preset/phi_$c.final.json" "$reference")
   results+=("$runs/default/phi_$c.result.json")
   experiments+=(--experiment "$root/examples/experiments/liggghts_phi_$c.json")
 done

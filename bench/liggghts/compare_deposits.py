@@ -10,7 +10,9 @@ species of a mixture) the Wasserstein-1 distance W1 = integral |F_scree(x) - F_l
 the cumulative mass fractions of each code's own deposit (bench/liggghts/deposit.py), x50 and x95
 of each code, the large-minus-small centroid separation of each code (mixtures: the first species
 minus the second, mass-weighted mean channel x), and the grains that left the channel. The reference may also be a Scree final state (.json):
-a run with contact.preset liggghts-3.8 standing in for LIGGGHTS. Channel x
+a run with contact.preset liggghts-3.8 standing in for LIGGGHTS, or an experiment document
+(examples/experiments/*.json, where the dump it was made from is not at hand: the comparison is
+then on its 0.2 m bins). Channel x
 as in deposit.py (docs/flume.md). Checks of issue 14: W1(all) <= 0.15 m, |dx50| <= 0.15 m,
 |d separation| <= 0.1 m.
 """
@@ -66,12 +68,54 @@ def centroid(grains):
     return sum(x * m for x, m in grains) / total if total else float("nan")
 
 
+def binned_quantile(xs, cumulative, fraction):
+    """x where a cumulative curve sampled at the bins' right edges xs reaches fraction (linear)."""
+    x_prev, f_prev = xs[0] - (xs[1] - xs[0]), 0.0
+    for x, f in zip(xs, cumulative):
+        if f >= fraction:
+            return x if f == f_prev else x_prev + (fraction - f_prev) / (f - f_prev) * (x - x_prev)
+        x_prev, f_prev = x, f
+    return xs[-1]
+
+
+def compare_with_experiment(name, spec, scree, names, experiment_path):
+    """The reference is an experiment document (a weighed deposit: cumulative percent at the right
+    edges of its bins): Scree's deposit is weighed on the same bins, both curves are normalised to
+    their own mass on the grid, and W1 = sum |F_scree - F_ref| x bin width (the bins' resolution)."""
+    with open(experiment_path) as f:
+        exp = json.load(f)
+    xs = exp["deposit"]["x_m"]
+    width = xs[1] - xs[0]
+    row = {"case": name, "grains_scree": len(scree), "grains_liggghts": -1, "reference": "experiment (binned)",
+           "curves": {}}
+    for curve, ref in exp["deposit"]["cumulative_percent"].items():
+        a = subset(scree, curve)
+        if (curve != "all" and len(names) < 2) or not a or not ref or ref[-1] <= 0:
+            continue
+        total = sum(m for _, m in a)
+        fa = [sum(m for x, m in a if x <= e) / total for e in xs]
+        fa = [v / fa[-1] for v in fa] if fa[-1] > 0 else fa
+        fb = [v / ref[-1] for v in ref]
+        row["curves"][curve] = {"w1_m": sum(abs(u - v) for u, v in zip(fa, fb)) * width,
+                                "x50_scree_m": deposit.quantile(a, 0.5), "x50_liggghts_m": binned_quantile(xs, fb, 0.5),
+                                "x95_scree_m": deposit.quantile(a, 0.95), "x95_liggghts_m": binned_quantile(xs, fb, 0.95)}
+    return row
+
+
 def compare(name, spec_path, scree_path, liggghts_path):
     with open(spec_path) as f:
         spec = json.load(f)
     profile = deposit.Profile(spec.get("flume", {}))
     names = [s["name"] for s in spec["species"]]
     s = scree_grains(scree_path, profile, names)
+    if liggghts_path.endswith(".json"):
+        with open(liggghts_path) as f:
+            is_experiment = "deposit" in json.load(f)
+        if is_experiment:
+            row = compare_with_experiment(name, spec, s, names, liggghts_path)
+            a = row["curves"]["all"]
+            row["meets"] = a["w1_m"] <= W1_LIMIT_M and abs(a["x50_scree_m"] - a["x50_liggghts_m"]) <= X50_LIMIT_M
+            return row
     # The reference: a LIGGGHTS dump, or a Scree final state (a liggghts-3.8 preset run standing in
     # for LIGGGHTS where no LIGGGHTS run exists; say so in the case's name).
     g = scree_grains(liggghts_path, profile, names) if liggghts_path.endswith(".json") else \
@@ -102,8 +146,9 @@ def markdown(rows):
         species = [k for k in r["curves"] if k != "all"]
         w1s = " / ".join("%.3f" % r["curves"][k]["w1_m"] for k in species) or "–"
         sep = ("%.3f / %.3f" % (r["separation_scree_m"], r["separation_liggghts_m"])) if "separation_scree_m" in r else "–"
-        out.append("| %s | %d / %d | %.3f | %.3f / %.3f | %.3f / %.3f | %s | %s | %s |" % (
-            r["case"], r["grains_scree"], r["grains_liggghts"], a["w1_m"], a["x50_scree_m"], a["x50_liggghts_m"],
+        ref_grains = "%d" % r["grains_liggghts"] if r["grains_liggghts"] >= 0 else "binned"
+        out.append("| %s | %d / %s | %.3f | %.3f / %.3f | %.3f / %.3f | %s | %s | %s |" % (
+            r["case"], r["grains_scree"], ref_grains, a["w1_m"], a["x50_scree_m"], a["x50_liggghts_m"],
             a["x95_scree_m"], a["x95_liggghts_m"], w1s, sep, "yes" if r["meets"] else "**no**"))
     return "\n".join(out)
 
