@@ -16,7 +16,7 @@ TEST(Restart, KilledServerLosesNothing) {
   long long running = 0, queued = 0;
   {
     ServerProcess server{{db, 1}};
-    running = post_json(server.port(), "/v1/jobs", tiny_spec("was-running", {}, 0.6)).json()["id"].get<long long>();
+    running = post_json(server.port(), "/v1/jobs", tiny_spec("was-running", {}, 3.0)).json()["id"].get<long long>();
     queued = post_json(server.port(), "/v1/jobs", tiny_spec("was-queued")).json()["id"].get<long long>();
     ASSERT_EQ(wait_for_status(server.port(), running, {"running"})["status"], "running");
     EXPECT_EQ(http(server.port(), "GET", "/v1/jobs/" + std::to_string(queued)).json()["status"], "queued");
@@ -35,13 +35,17 @@ TEST(Restart, KilledServerLosesNothing) {
 // A run cut off by kill -9 resumes from its newest checkpoint after the restart, and its result
 // is the uninterrupted run's (the engine is deterministic; scree-sim --resume, docs/reliability.md).
 TEST(Restart, AKilledRunResumesFromItsCheckpointWithTheSameResult) {
+  constexpr double kFlowTimeS = 4.0;
   TempDir dir;
   const auto db = dir.path() / "resume.db";
   const std::vector<std::string> often = {"--checkpoint-every-s", "0.1"};
   long long id = 0;
   {
     ServerProcess server{{db, 1, often}};
-    id = post_json(server.port(), "/v1/jobs", tiny_spec("resumed", {}, 1.2)).json()["id"].get<long long>();
+    // 4 s of flow: long enough that the run cannot end between the progress report seen at
+    // 0.35 s and the kill, however fast the machine (at 1.2 s an idle CI machine finished the
+    // whole run, 0.65 s of wall time, before the kill landed).
+    id = post_json(server.port(), "/v1/jobs", tiny_spec("resumed", {}, kFlowTimeS)).json()["id"].get<long long>();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     for (;;) {
       const nlohmann::json job = http(server.port(), "GET", "/v1/jobs/" + std::to_string(id)).json();
@@ -65,7 +69,7 @@ TEST(Restart, AKilledRunResumesFromItsCheckpointWithTheSameResult) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "resume.db.work" / "checkpoints" / ("job-" + std::to_string(id) + ".ckpt")))
       << "the checkpoint of an ended job is removed";
 
-  const long long again = post_json(server.port(), "/v1/jobs", tiny_spec("uninterrupted", {}, 1.2)).json()["id"].get<long long>();
+  const long long again = post_json(server.port(), "/v1/jobs", tiny_spec("uninterrupted", {}, kFlowTimeS)).json()["id"].get<long long>();
   ASSERT_EQ(wait_for_status(server.port(), again, {"succeeded", "failed"}, 240.0)["status"], "succeeded");
   const nlohmann::json whole = http(server.port(), "GET", "/v1/jobs/" + std::to_string(again) + "/result").json();
   EXPECT_TRUE(whole["stats"]["resumed_at_s"].is_null());
