@@ -132,36 +132,64 @@ double pair_gain(const Eigen::VectorXd& a1, const Eigen::VectorXd& a2, const Eig
   return g;
 }
 
+// The replicates of the calibrated null: K seed runs and one measurement drawn from the noise
+// model itself (its seed spread, its repeats, its fixed part), and C re-estimated from them
+// exactly as make_noise_model does. `next` gives the Cholesky factor of that C and the residual
+// measurement - mean of the K runs.
+class NullReplicates {
+ public:
+  NullReplicates(const NoiseModel& noise, std::uint64_t rng_seed)
+      : noise_(noise),
+        n_(noise.covariance.rows()),
+        has_repeats_(noise.repeats >= 2 && noise.repeat_covariance.size() > 0),
+        seed_root_(covariance_root(noise.seed_covariance)),
+        repeat_root_(has_repeats_ ? covariance_root(noise.repeat_covariance) : Eigen::MatrixXd()),
+        fixed_sd_(noise.fixed_variance.cwiseMax(0.0).cwiseSqrt()),
+        rng_(rng_seed),
+        seeds_(static_cast<Eigen::Index>(noise.seeds), n_),
+        reps_(static_cast<Eigen::Index>(has_repeats_ ? noise.repeats : 0), n_) {}
+
+  void next(Eigen::LLT<Eigen::MatrixXd>& llt, Eigen::VectorXd& residual) {
+    for (Eigen::Index k = 0; k < seeds_.rows(); ++k) seeds_.row(k) = draw(seed_root_).transpose();
+    Eigen::VectorXd measured = draw(seed_root_) + fixed_sd_.cwiseProduct(draw(Eigen::MatrixXd::Identity(n_, n_)));
+    Eigen::MatrixXd rep_cov(0, 0);
+    if (has_repeats_) {
+      for (Eigen::Index k = 0; k < reps_.rows(); ++k) reps_.row(k) = draw(repeat_root_).transpose();
+      rep_cov = shrunk_covariance(reps_);
+      measured += draw(repeat_root_);
+    }
+    llt.compute(assemble_covariance(shrunk_covariance(seeds_), noise_.seeds, rep_cov, noise_.fixed_variance));
+    residual = measured - seeds_.colwise().mean().transpose();
+  }
+
+ private:
+  Eigen::VectorXd draw(const Eigen::MatrixXd& root) {
+    Eigen::VectorXd g(n_);
+    for (Eigen::Index i = 0; i < n_; ++i) g[i] = standard_normal(rng_);
+    return root * g;
+  }
+
+  const NoiseModel& noise_;
+  Eigen::Index n_;
+  bool has_repeats_;
+  Eigen::MatrixXd seed_root_, repeat_root_;
+  Eigen::VectorXd fixed_sd_;
+  Rng rng_;
+  Eigen::MatrixXd seeds_, reps_;
+};
+
 }  // namespace
 
 double predictive_critical(const NoiseModel& noise, double level, std::size_t replicates, std::uint64_t seed) {
   const Eigen::Index n = noise.covariance.rows();
-  const std::size_t k_seeds = noise.seeds, r_rep = noise.repeats;
-  if (replicates == 0 || k_seeds < 2 || n == 0) return chi2_quantile(static_cast<double>(n), level);
-  const Eigen::MatrixXd seed_root = covariance_root(noise.seed_covariance);
-  const bool has_repeats = r_rep >= 2 && noise.repeat_covariance.size() > 0;
-  const Eigen::MatrixXd repeat_root = has_repeats ? covariance_root(noise.repeat_covariance) : Eigen::MatrixXd();
-  const Eigen::VectorXd fixed_sd = noise.fixed_variance.cwiseMax(0.0).cwiseSqrt();
-  Rng rng(seed * 0x2545f4914f6cdd1dULL + 91);
-  auto draw = [&](const Eigen::MatrixXd& root) {
-    Eigen::VectorXd g(n);
-    for (Eigen::Index i = 0; i < n; ++i) g[i] = standard_normal(rng);
-    return Eigen::VectorXd(root * g);
-  };
+  if (replicates == 0 || noise.seeds < 2 || n == 0) return chi2_quantile(static_cast<double>(n), level);
+  NullReplicates draws(noise, seed * 0x2545f4914f6cdd1dULL + 91);
   std::vector<double> t(replicates);
-  Eigen::MatrixXd seeds(static_cast<Eigen::Index>(k_seeds), n), reps(static_cast<Eigen::Index>(has_repeats ? r_rep : 0), n);
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::VectorXd r;
   for (std::size_t b = 0; b < replicates; ++b) {
-    for (std::size_t k = 0; k < k_seeds; ++k) seeds.row(static_cast<Eigen::Index>(k)) = draw(seed_root).transpose();
-    Eigen::VectorXd measured = draw(seed_root) + fixed_sd.cwiseProduct(draw(Eigen::MatrixXd::Identity(n, n)));
-    Eigen::MatrixXd rep_cov(0, 0);
-    if (has_repeats) {
-      for (std::size_t k = 0; k < r_rep; ++k) reps.row(static_cast<Eigen::Index>(k)) = draw(repeat_root).transpose();
-      rep_cov = shrunk_covariance(reps);
-      measured += draw(repeat_root);
-    }
-    const Eigen::MatrixXd c = assemble_covariance(shrunk_covariance(seeds), k_seeds, rep_cov, noise.fixed_variance);
-    const Eigen::LLT<Eigen::MatrixXd> llt(c);
-    t[b] = Eigen::VectorXd(llt.matrixL().solve(Eigen::VectorXd(measured - seeds.colwise().mean().transpose()))).squaredNorm();
+    draws.next(llt, r);
+    t[b] = Eigen::VectorXd(llt.matrixL().solve(r)).squaredNorm();
   }
   return upper_quantile(std::move(t), level);
 }
@@ -169,19 +197,10 @@ double predictive_critical(const NoiseModel& noise, double level, std::size_t re
 NullCalibration calibrate_null(const NoiseModel& noise, const NullModelInput& in) {
   NullCalibration out;
   const Eigen::Index n = noise.covariance.rows();
-  const std::size_t k_seeds = noise.seeds, r_rep = noise.repeats;
+  const std::size_t k_seeds = noise.seeds;
   const auto m = static_cast<std::size_t>(in.candidates.cols());
   if (in.replicates == 0 || k_seeds < 2 || n == 0) return out;
-  const Eigen::MatrixXd seed_root = covariance_root(noise.seed_covariance);
-  const bool has_repeats = r_rep >= 2 && noise.repeat_covariance.size() > 0;
-  const Eigen::MatrixXd repeat_root = has_repeats ? covariance_root(noise.repeat_covariance) : Eigen::MatrixXd();
-  const Eigen::VectorXd fixed_sd = noise.fixed_variance.cwiseMax(0.0).cwiseSqrt();
-  Rng rng(in.seed * 0x2545f4914f6cdd1dULL + 77);
-  auto draw = [&](const Eigen::MatrixXd& root) {
-    Eigen::VectorXd g(n);
-    for (Eigen::Index i = 0; i < n; ++i) g[i] = standard_normal(rng);
-    return Eigen::VectorXd(root * g);
-  };
+  NullReplicates draws(noise, in.seed * 0x2545f4914f6cdd1dULL + 77);
   auto allowed = [&](std::size_t c, double b) { return (b > 0.0 && in.candidate_hi[c] > 0.0) || (b < 0.0 && in.candidate_lo[c] < 0.0); };
 
   const std::size_t b_total = in.replicates;
@@ -190,20 +209,11 @@ NullCalibration calibrate_null(const NoiseModel& noise, const NullModelInput& in
   std::vector<std::vector<double>> tpair(m * m);
   for (std::size_t c = 0; c < m; ++c)
     for (std::size_t d = c + 1; d < m; ++d) tpair[c * m + d].resize(b_total);
-  Eigen::MatrixXd seeds(static_cast<Eigen::Index>(k_seeds), n), reps(static_cast<Eigen::Index>(has_repeats ? r_rep : 0), n);
   double sum_t0 = 0.0;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::VectorXd r;
   for (std::size_t b = 0; b < b_total; ++b) {
-    for (std::size_t k = 0; k < k_seeds; ++k) seeds.row(static_cast<Eigen::Index>(k)) = draw(seed_root).transpose();
-    Eigen::VectorXd measured = draw(seed_root) + fixed_sd.cwiseProduct(draw(Eigen::MatrixXd::Identity(n, n)));
-    Eigen::MatrixXd rep_cov(0, 0);
-    if (has_repeats) {
-      for (std::size_t k = 0; k < r_rep; ++k) reps.row(static_cast<Eigen::Index>(k)) = draw(repeat_root).transpose();
-      rep_cov = shrunk_covariance(reps);
-      measured += draw(repeat_root);
-    }
-    const Eigen::MatrixXd c = assemble_covariance(shrunk_covariance(seeds), k_seeds, rep_cov, noise.fixed_variance);
-    const Eigen::LLT<Eigen::MatrixXd> llt(c);
-    const Eigen::VectorXd r = measured - seeds.colwise().mean().transpose();
+    draws.next(llt, r);
     const Eigen::VectorXd z = llt.matrixL().solve(r);
     t0[b] = z.squaredNorm();
     sum_t0 += t0[b];
