@@ -461,8 +461,8 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
     const NoiseModel at_fit = make_noise_model(y_val, y_repeats, sigma_default);
     v.chi2 = at_fit.whiten(Eigen::VectorXd(rep.measured - v.mean)).squaredNorm();
     // Its critical values: the same statistic's quantiles when the fitted model is the truth and
-    // its K runs estimate the covariance (predictive_critical); effects_in only labels the fit.
-    (void)effects_in;
+    // its K runs estimate the covariance (predictive_critical); without the calibrated null, the
+    // chi2 quantiles with the fitted parameters' dof.
     if (sel.calibrated_null) {
       v.critical = predictive_critical(at_fit, options.level, in.null.replicates, options.first_seed);
       // The refutation of re-tuned existing parameters keeps the screen's null of the existing
