@@ -10,6 +10,8 @@ add_library(scree_calibrate
   response_surface.cpp
   gap_metrics.cpp
   workflow.cpp
+  calibration_screen.cpp
+  calibration_fit.cpp
   report_json.cpp
   report_markdown.cpp
   standin_model.cpp
