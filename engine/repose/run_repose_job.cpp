@@ -14,6 +14,7 @@
 #include "observables/bulk_state.hpp"
 #include "observables/rest_detector.hpp"
 #include "repose/repose_sizes.hpp"
+#include "scenario/progress_throttle.hpp"
 #include "spec/job_spec_json.hpp"
 
 #ifndef SCREE_VERSION
@@ -88,37 +89,12 @@ std::size_t remove_fallen_grains(Simulation& sim, double plate_radius_m, double&
   return count;
 }
 
-class Progress {
- public:
-  Progress(const ReposeRunOptions& options, Clock::time_point start) : options_(options), start_(start), last_(start) {}
-  void report(const Simulation& sim, const char* phase, double phase_time_s, double phase_end_s, double fraction,
-              std::uint64_t moving_steps) {
-    if (!options_.on_progress || elapsed_s(last_) < options_.progress_interval_wall_s) return;
-    last_ = Clock::now();
-    RunProgress p;
-    p.phase = phase;
-    p.time_s = phase_time_s;
-    p.end_time_s = phase_end_s;
-    p.fraction = std::clamp(fraction, 0.0, 1.0);
-    const double wall = elapsed_s(start_);
-    p.particle_steps_per_s = wall > 0 ? static_cast<double>(moving_steps) / wall : 0.0;
-    p.eta_s = p.fraction > 0.01 ? wall * (1.0 - p.fraction) / p.fraction : 0.0;
-    p.moving_particles = sim.particles().moving_count();
-    p.kinetic_energy_mean_j = sim.diagnostics().kinetic_energy_mean_j();
-    if (!options_.on_progress(p)) throw RunCancelled();
-  }
-
- private:
-  const ReposeRunOptions& options_;
-  Clock::time_point start_, last_;
-};
-
 // One run's state across its phases, in the order run_repose_job calls them.
 class ReposeRun {
  public:
   ReposeRun(const JobSpec& spec, const ReposeRunOptions& options, Clock::time_point wall_start)
       : spec_(spec),
-        progress_(options, wall_start),
+        progress_(options.on_progress, options.progress_interval_wall_s, wall_start),
         scene_(build_repose_scene(spec, options.parallel_min_items)),
         sim_(scene_.simulation),
         base_particles_(sim_.particles().fixed_count()),
@@ -132,8 +108,9 @@ class ReposeRun {
       advance(sim_.time_s() + kCheckIntervalS);
       speeds_.update(sim_, "while settling in the cylinder");
       const double t = sim_.time_s();
-      progress_.report(sim_, "settling", t, spec_.run.settle_max_time_s,
-                       kSettleShare * t / spec_.run.settle_max_time_s, moving_steps_);
+      if (!progress_.report(sim_, "settling", t, spec_.run.settle_max_time_s,
+                            kSettleShare * t / spec_.run.settle_max_time_s, moving_steps_))
+        throw RunCancelled();
       if (rest.update(t, speeds_.view())) {
         at_rest = true;
         break;
@@ -169,8 +146,9 @@ class ReposeRun {
         if (cylinder_present_ && cylinder_bottom_m() > highest_grain_top_m(sim_) + kClearanceDiameters * d_max_m_)
           remove_cylinder();
         const double t = sim_.time_s() - t0_s_;
-        progress_.report(sim_, cylinder_present_ ? "lifting" : "spreading", t, end,
-                         kSettleShare + (1.0 - kSettleShare) * t / end, moving_steps_);
+        if (!progress_.report(sim_, cylinder_present_ ? "lifting" : "spreading", t, end,
+                              kSettleShare + (1.0 - kSettleShare) * t / end, moving_steps_))
+          throw RunCancelled();
       }
       st.grains_lost += remove_fallen_grains(sim_, plate_radius_m, st.lost_mass_kg);
       speeds_.update(sim_, "at t = " + std::to_string(t_out) + " s");
@@ -237,7 +215,7 @@ class ReposeRun {
   }
 
   const JobSpec& spec_;
-  Progress progress_;
+  ProgressThrottle progress_;
   ReposeScene scene_;
   Simulation& sim_;
   const std::size_t base_particles_;

@@ -12,6 +12,7 @@
 #include "observables/segregation_index.hpp"
 #include "observables/series_recorder.hpp"
 #include "scenario/channel_sample.hpp"
+#include "scenario/progress_throttle.hpp"
 #include "core/durable_file.hpp"
 #include "spec/job_spec_json.hpp"
 
@@ -39,34 +40,6 @@ std::optional<SegregationPair> segregation_pair(const JobSpec& spec) {
   const bool first_large = mean_d(spec.species[0]) >= mean_d(spec.species[1]);
   return SegregationPair{static_cast<std::uint16_t>(first_large ? 0 : 1), static_cast<std::uint16_t>(first_large ? 1 : 0)};
 }
-
-class ProgressReporter {
- public:
-  ProgressReporter(const RunHooks& hooks, Clock::time_point start) : hooks_(hooks), start_(start), last_(start) {}
-
-  // Returns false when the caller asked to stop.
-  bool maybe_report(const Simulation& sim, const std::string& phase, double phase_time_s, double phase_end_s,
-                    double fraction, std::uint64_t moving_steps, bool force = false) {
-    if (!hooks_.on_progress) return true;
-    if (!force && elapsed_s(last_) < hooks_.progress_interval_wall_s) return true;
-    last_ = Clock::now();
-    RunProgress p;
-    p.phase = phase;
-    p.time_s = phase_time_s;
-    p.end_time_s = phase_end_s;
-    p.fraction = std::clamp(fraction, 0.0, 1.0);
-    const double wall = elapsed_s(start_);
-    p.particle_steps_per_s = wall > 0 ? static_cast<double>(moving_steps) / wall : 0.0;
-    p.eta_s = p.fraction > 0.01 ? wall * (1.0 - p.fraction) / p.fraction : 0.0;
-    p.moving_particles = sim.particles().moving_count();
-    p.kinetic_energy_mean_j = sim.diagnostics().kinetic_energy_mean_j();
-    return hooks_.on_progress(p);
-  }
-
- private:
-  const RunHooks& hooks_;
-  Clock::time_point start_, last_;
-};
 
 // Share of the progress bar given to settling.
 constexpr double kSettleShare = 0.1;
@@ -124,7 +97,7 @@ class FlumeRun {
         hooks_(hooks),
         wall_start_(Clock::now()),
         last_checkpoint_wall_(wall_start_),
-        reporter_(hooks, wall_start_),
+        reporter_(hooks.on_progress, hooks.progress_interval_wall_s, wall_start_),
         scenario_(starting_scenario(spec, hooks, progress_, resumed_at_s_)),
         recorder_(series_settings_for(spec, scenario_.geometry.profile)),
         rest_(spec.run.at_rest) {
@@ -168,7 +141,7 @@ class FlumeRun {
       sample.update(sim, scenario_.geometry.profile, scenario_.species_names);
       check_state(sample, "while settling the tank");
       const double t = sim.time_s();
-      if (!reporter_.maybe_report(sim, "settling", t, spec_.run.settle_max_time_s,
+      if (!reporter_.report(sim, "settling", t, spec_.run.settle_max_time_s,
                                   kSettleShare * t / spec_.run.settle_max_time_s, moving_steps_))
         throw RunCancelled();
       if (rest.update(t, sample.view().speed_m_s)) {
@@ -208,7 +181,7 @@ class FlumeRun {
         double target = std::min(t_out, t_now + kCheckIntervalS);
         if (!progress_.gate_open) target = std::min(target, spec_.flume.tank.gate_open_time_s);
         advance(t0 + target);
-        if (!reporter_.maybe_report(sim, "flowing", sim.time_s() - t0, end,
+        if (!reporter_.report(sim, "flowing", sim.time_s() - t0, end,
                                     kSettleShare + (1 - kSettleShare) * (sim.time_s() - t0) / end, moving_steps_))
           throw RunCancelled();
       }
@@ -227,7 +200,7 @@ class FlumeRun {
       progress_.still_since_s = rest_.still_since_s();
       maybe_checkpoint();
     }
-    reporter_.maybe_report(sim, "flowing", sim.time_s() - t0, end, 1.0, moving_steps_, true);
+    reporter_.report(sim, "flowing", sim.time_s() - t0, end, 1.0, moving_steps_, true);
   }
 
   // Removes grains that left the channel: past its open end, fallen below the bed, or over a side
@@ -320,7 +293,7 @@ class FlumeRun {
   const JobSpec& spec_;
   const RunHooks& hooks_;
   Clock::time_point wall_start_, last_checkpoint_wall_;
-  ProgressReporter reporter_;
+  ProgressThrottle reporter_;
   FlowProgress progress_;
   std::optional<double> resumed_at_s_;
   FlumeScenario scenario_;
