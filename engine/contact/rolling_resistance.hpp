@@ -93,7 +93,10 @@ inline double epsd2_rolling_stiffness(const NormalContact& normal, double effect
   return kt * effective_radius_m * effective_radius_m;
 }
 
-struct RollingEpsd {
+// The elastic-plastic spring models, which differ only in their stiffness k_r. With mu_r = 0 the
+// cap mu_r R* |F_n| is 0: the spring holds no torque (LIGGGHTS gives the same).
+template <double (*RollingStiffness)(const NormalContact&, double, const PairCoefficients&)>
+struct RollingElasticPlastic {
   static Vec3 compute(Vec3& stored_torque_n_m, const Vec3& n, const Vec3& omega_rel, double time_step_s,
                       const NormalContact& normal, double effective_radius_m, const PairCoefficients& c,
                       HistoryFrame frame) {
@@ -102,24 +105,11 @@ struct RollingEpsd {
       return Vec3::Zero();
     }
     return elastic_plastic_rolling_torque(stored_torque_n_m, n, omega_rel, time_step_s,
-                                          epsd_rolling_stiffness(normal, effective_radius_m, c),
-                                          normal.force_n, effective_radius_m, c, frame);
+                                          RollingStiffness(normal, effective_radius_m, c), normal.force_n,
+                                          effective_radius_m, c, frame);
   }
 };
-
-struct RollingEpsd2 {
-  static Vec3 compute(Vec3& stored_torque_n_m, const Vec3& n, const Vec3& omega_rel, double time_step_s,
-                      const NormalContact& normal, double effective_radius_m, const PairCoefficients& c,
-                      HistoryFrame frame) {
-    if (c.rolling_friction == 0.0) {
-      // The cap mu_r R* |F_n| is 0: the spring holds no torque (LIGGGHTS gives the same).
-      stored_torque_n_m.setZero();
-      return Vec3::Zero();
-    }
-    return elastic_plastic_rolling_torque(stored_torque_n_m, n, omega_rel, time_step_s,
-                                          epsd2_rolling_stiffness(normal, effective_radius_m, c),
-                                          normal.force_n, effective_radius_m, c, frame);
-  }
-};
+using RollingEpsd = RollingElasticPlastic<epsd_rolling_stiffness>;
+using RollingEpsd2 = RollingElasticPlastic<epsd2_rolling_stiffness>;
 
 }  // namespace scree
