@@ -1,0 +1,156 @@
+// The workflow's error rates measured on the DEM itself (issue 15, item 4): trials on the reduced
+// flume of tests/support (a few hundred grains, 1.5 s; about half a minute of one core per trial),
+// each a "measurement" made by the DEM with its own packing seed and a weighing error, the
+// workflow started from the base model. Rows (SCREE_DEM_ROWS, comma-separated, default all):
+//   none      the measurement is the base model itself (negative control: no_discrepancy)
+//   rolling   grain-grain rolling resistance 0.3 hidden (the base has it off): named
+//   rolling2  the same at 0.15
+//   drift     the base friction 20 % higher (an existing parameter: calibration_drift)
+// SCREE_DEM_TRIALS=N trials per row (skipped when unset); SCREE_DEM_FIRST=K the first trial index
+// (default 0), so that two processes can share a row. Prints one line per trial and the table
+// with exact 95 % intervals (Clopper-Pearson); docs/calibration.md has the numbers and command.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "calibrate/dem_simulator.hpp"
+#include "calibrate/workflow.hpp"
+#include "spec/job_spec_json.hpp"
+#include "support/reduced_flume.hpp"
+#include "synthetic_experiment.hpp"
+#include "trial_runner.hpp"
+
+namespace scree::calibrate {
+namespace {
+
+JobSpec reduced_flume() {
+  ParseResult parsed = parse_job_spec(::scree::test::reduced_flume_spec(1.5, 0.8));
+  EXPECT_TRUE(parsed.spec) << format_field_errors(parsed.errors);
+  return *parsed.spec;
+}
+
+// The workflow's options of the single DEM trial (dem_end_to_end_test.cpp), with the candidates
+// that can explain a reduced flume's deposit.
+WorkflowOptions trial_options() {
+  WorkflowOptions options;
+  options.candidates = {"rolling_resistance", "released_mass", "base_friction"};
+  options.seeds = 5;
+  options.probe_multiples = {1.0, 3.0};
+  options.design_levels = 4;
+  options.existing_levels = 1;
+  options.default_noise.quantile_m = 0.01;
+  options.default_noise.runout_m = 0.02;
+  options.threads = 1;
+  return options;
+}
+
+struct Row {
+  std::string id, truth_effect, expected_kind;
+  double rolling_friction = 0.0;
+  double base_friction_factor = 1.0;
+};
+
+struct Outcome {
+  std::string kind, effects;
+  bool truth_named = false, wrong_named = false, in_interval = false, shrank = false;
+  double w1_before = 0.0, w1_after = 0.0;
+};
+
+Outcome run_trial(const JobSpec& base, const Row& row, std::uint64_t index) {
+  JobSpec truth = normalised_for_candidates(base);
+  truth.contact.flow_flow.rolling_friction = row.rolling_friction;
+  truth.contact.flow_base.friction *= row.base_friction_factor;
+  truth.run.seed = 50000 + index;  // never a seed of the workflow's own runs (1001.., 9001..)
+  testing::MeasurementNoise weighing;
+  weighing.bin_width_m = 0.05;
+  weighing.grid_first_m = -0.1;
+  weighing.grid_last_m = 1.0;
+  weighing.runout_sd_m = 0.01;
+  weighing.percent_of_released = true;
+  const Simulator dem = dem_simulator();
+  const MeasuredExperiment measured = testing::weigh(dem(truth), weighing, 70000 + index, "DEM trial " + row.id);
+  const CalibrationReport r = run_calibration(measured, base, dem, trial_options());
+  Outcome o;
+  o.kind = to_string(r.kind);
+  for (const std::string& e : r.effects) o.effects += (o.effects.empty() ? "" : "+") + e;
+  const bool names = r.kind == VerdictKind::named;
+  const bool truth_in = !row.truth_effect.empty() &&
+                        std::find(r.effects.begin(), r.effects.end(), row.truth_effect) != r.effects.end();
+  o.truth_named = (names || r.kind == VerdictKind::ambiguous) && truth_in;
+  o.wrong_named = names && !truth_in;
+  if (o.truth_named)
+    for (const CalibratedParameter& cp : r.calibrated)
+      if (cp.id == row.truth_effect && cp.interval_lo && cp.interval_hi)
+        o.in_interval = *cp.interval_lo <= row.rolling_friction && row.rolling_friction <= *cp.interval_hi;
+  o.shrank = r.gap_shrank;
+  if (r.gap_before.w1_m.contains("all")) o.w1_before = r.gap_before.w1_m.at("all").mean;
+  if (r.gap_after.w1_m.contains("all")) o.w1_after = r.gap_after.w1_m.at("all").mean;
+  return o;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string rate(int x, int trials) {
+  const auto [lo, hi] = testing::clopper_pearson(x, trials);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%d / %d = %.0f %% [%.0f, %.0f]", x, trials, 100.0 * x / std::max(trials, 1), 100.0 * lo,
+                100.0 * hi);
+  return buf;
+}
+
+TEST(DemCalibrationTrials, ConfusionMatrix) {
+  const char* env = std::getenv("SCREE_DEM_TRIALS");
+  if (env == nullptr) GTEST_SKIP() << "set SCREE_DEM_TRIALS=N to measure the workflow's error rates on the DEM";
+  const int trials = std::atoi(env);
+  const char* env_first = std::getenv("SCREE_DEM_FIRST");
+  const std::uint64_t first = env_first ? std::strtoull(env_first, nullptr, 10) : 0;
+  const char* env_rows = std::getenv("SCREE_DEM_ROWS");
+  const std::vector<Row> all = {{"none", "", "no_discrepancy", 0.0, 1.0},
+                                {"rolling", "rolling_resistance", "named", 0.3, 1.0},
+                                {"rolling2", "rolling_resistance", "named", 0.15, 1.0},
+                                {"drift", "", "calibration_drift", 0.0, 1.2}};
+  const std::vector<std::string> wanted = split(env_rows ? env_rows : "none,rolling,rolling2,drift");
+  const JobSpec base = reduced_flume();
+  std::cout << "| row | trials | expected verdict | expected | named (truth) | named (wrong) | ambiguous | unexplained | "
+               "no_discrepancy | calibration_drift | value in 95 % interval | gap shrank | seconds |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::ostringstream table;
+  for (const Row& row : all) {
+    if (std::find(wanted.begin(), wanted.end(), row.id) == wanted.end()) continue;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::map<std::string, int> kinds;
+    int truth = 0, wrong = 0, interval = 0, shrank = 0;
+    for (int k = 0; k < trials; ++k) {
+      const std::uint64_t index = first + static_cast<std::uint64_t>(k) + (row.id == "none" ? 0 : row.id == "rolling" ? 1000 : row.id == "rolling2" ? 2000 : 3000);
+      const Outcome o = run_trial(base, row, index);
+      ++kinds[o.kind];
+      truth += o.truth_named;
+      wrong += o.wrong_named;
+      interval += o.in_interval;
+      shrank += o.shrank;
+      std::cout << "trial " << row.id << " " << index << ": " << o.kind << (o.effects.empty() ? "" : " " + o.effects)
+                << " W1 " << o.w1_before << " -> " << o.w1_after << "\n"
+                << std::flush;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    auto n = [&](const char* k) { return kinds.contains(k) ? kinds.at(k) : 0; };
+    table << "| " << row.id << " | " << trials << " | " << row.expected_kind << " | " << rate(n(row.expected_kind.c_str()), trials)
+          << " | " << truth << " | " << wrong << " | " << n("ambiguous") << " | " << n("unexplained") << " | "
+          << n("no_discrepancy") << " | " << n("calibration_drift") << " | " << interval << " | " << shrank << " | "
+          << seconds << " |\n";
+  }
+  std::cout << table.str();
+}
+
+}  // namespace
+}  // namespace scree::calibrate
