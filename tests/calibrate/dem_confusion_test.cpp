@@ -55,7 +55,8 @@ struct Row {
 };
 
 struct Outcome {
-  std::string kind, effects;
+  std::string kind, effects, reason;
+  double chi2_after = 0.0, chi2_after_critical = 0.0;
   bool truth_named = false, wrong_named = false, in_interval = false, shrank = false;
   double w1_before = 0.0, w1_after = 0.0;
 };
@@ -76,6 +77,9 @@ Outcome run_trial(const JobSpec& base, const Row& row, std::uint64_t index) {
   const CalibrationReport r = run_calibration(measured, base, dem, trial_options());
   Outcome o;
   o.kind = to_string(r.kind);
+  o.reason = r.reason;
+  o.chi2_after = r.chi2_after;
+  o.chi2_after_critical = r.chi2_after_critical;
   for (const std::string& e : r.effects) o.effects += (o.effects.empty() ? "" : "+") + e;
   const bool names = r.kind == VerdictKind::named;
   const bool truth_in = !row.truth_effect.empty() &&
@@ -139,7 +143,8 @@ TEST(DemCalibrationTrials, ConfusionMatrix) {
       interval += o.in_interval;
       shrank += o.shrank;
       std::cout << "trial " << row.id << " " << index << ": " << o.kind << (o.effects.empty() ? "" : " " + o.effects)
-                << " W1 " << o.w1_before << " -> " << o.w1_after << "\n"
+                << " W1 " << o.w1_before << " -> " << o.w1_after << " validation chi2 " << o.chi2_after << " (critical "
+                << o.chi2_after_critical << ")" << (o.kind == row.expected_kind ? "" : ": " + o.reason) << "\n"
                 << std::flush;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
