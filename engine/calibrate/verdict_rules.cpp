@@ -18,7 +18,7 @@ std::string number_text(double v) {
 // A name must be a change that the data support and that closes the gap (issue 15). Each
 // `named` effect is checked: its calibrated value is not its off value, its 95 % interval does
 // not contain the off value, it is not pinned at a bound of its physical range, and the W1 gap
-// of all mass is smaller after the calibration than before. A name that fails any rule is refused: when the data
+// of all mass is smaller after the calibration than before, beyond the seed band. A name that fails any rule is refused: when the data
 // are consistent with the effect being absent (off value inside the interval, or at it) and the
 // gap did not shrink, the alarm is not confirmed (no_discrepancy); otherwise nothing in the
 // library explains the gap (unexplained). Every rule's outcome is in the report.
@@ -53,16 +53,18 @@ void apply_verdict_rules(const std::vector<Candidate>& library, CalibrationRepor
   if (rep.gap_before.w1_m.contains("all") && rep.gap_after.w1_m.contains("all")) {
     const SeedStat& b = rep.gap_before.w1_m.at("all");
     const SeedStat& a = rep.gap_after.w1_m.at("all");
-    // The calibrated model must be closer to the measurement than the baseline: a "fix" that
-    // leaves W1 as large as before (or larger) names nothing. (Shrinking beyond the 2-sigma seed
-    // band, rep.gap_shrank, is reported on its own; a real effect near the detection limit
-    // often shrinks the gap by less than that band.)
-    const bool smaller = rep.validated && a.mean < b.mean;
+    // The calibrated model must be closer to the measurement than the baseline by more than the
+    // seed band (gap_shrank: twice the standard error of the difference of the two seed means),
+    // as issue 15 asks: a "fix" that leaves W1 where it was within the seeds' scatter names
+    // nothing. (On the DEM's negative control one trial of 50 named rolling resistance with W1
+    // 0.0501 -> 0.0499 m when a smaller mean was enough.)
+    const bool smaller = rep.validated && gap_shrank(b, a);
     rep.rules.push_back({"gap_shrank", smaller,
                          "W1(all) " + number_text(b.mean) + " -> " + number_text(a.mean) + " m (seed sd " +
-                             number_text(b.sd) + " / " + number_text(a.sd) + ")"});
+                             number_text(b.sd) + " / " + number_text(a.sd) + ", band " +
+                             number_text(shrink_band(b, a)) + " m)"});
     refuse = refuse || !smaller;
-    gap_grew = !smaller;
+    gap_grew = !(rep.validated && a.mean < b.mean);
   }
   if (!refuse) return;
   std::string failed;

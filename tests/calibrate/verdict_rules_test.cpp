@@ -79,6 +79,17 @@ TEST(VerdictRules, AGapThatDidNotShrinkRefusesTheName) {
   EXPECT_TRUE(rule(r, "range_bound").passed);
 }
 
+// The DEM's negative control (docs/calibration.md): named with W1 0.0501 -> 0.0499 m, far inside
+// the seed band (sd 0.01 over 6 seeds each: band 2 sqrt(2 x 0.01^2 / 6) = 0.0115 m).
+TEST(VerdictRules, AGapThatShrankLessThanItsSeedBandRefusesTheName) {
+  CalibrationReport r = named_report(0.2, 0.14, 0.27, 0.0501, 0.0499, false);
+  apply_verdict_rules(candidate_library(), r);
+  EXPECT_EQ(r.kind, VerdictKind::unexplained);
+  EXPECT_TRUE(r.effects.empty());
+  EXPECT_FALSE(rule(r, "gap_shrank").passed);
+  EXPECT_NE(rule(r, "gap_shrank").detail.find("band 0.0115"), std::string::npos) << rule(r, "gap_shrank").detail;
+}
+
 TEST(VerdictRules, OtherVerdictsAreLeftAlone) {
   CalibrationReport r = named_report(0.0, 0.0, 0.1, 0.2, 0.3, false);
   r.kind = VerdictKind::calibration_drift;
