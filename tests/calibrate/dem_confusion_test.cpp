@@ -20,33 +20,11 @@
 #include "calibrate/dem_simulator.hpp"
 #include "calibrate/workflow.hpp"
 #include "spec/job_spec_json.hpp"
-#include "support/reduced_flume.hpp"
-#include "synthetic_experiment.hpp"
+#include "dem_trial_setup.hpp"
 #include "trial_runner.hpp"
 
 namespace scree::calibrate {
 namespace {
-
-JobSpec reduced_flume() {
-  ParseResult parsed = parse_job_spec(::scree::test::reduced_flume_spec(1.5, 0.8));
-  EXPECT_TRUE(parsed.spec) << format_field_errors(parsed.errors);
-  return *parsed.spec;
-}
-
-// The workflow's options of the single DEM trial (dem_end_to_end_test.cpp), with the candidates
-// that can explain a reduced flume's deposit.
-WorkflowOptions trial_options() {
-  WorkflowOptions options;
-  options.candidates = {"rolling_resistance", "released_mass", "base_friction"};
-  options.seeds = 5;
-  options.probe_multiples = {1.0, 3.0};
-  options.design_levels = 4;
-  options.existing_levels = 1;
-  options.default_noise.quantile_m = 0.01;
-  options.default_noise.runout_m = 0.02;
-  options.threads = 1;
-  return options;
-}
 
 struct Row {
   std::string id, truth_effect, expected_kind;
@@ -66,15 +44,10 @@ Outcome run_trial(const JobSpec& base, const Row& row, std::uint64_t index) {
   truth.contact.flow_flow.rolling_friction = row.rolling_friction;
   truth.contact.flow_base.friction *= row.base_friction_factor;
   truth.run.seed = 50000 + index;  // never a seed of the workflow's own runs (1001.., 9001..)
-  testing::MeasurementNoise weighing;
-  weighing.bin_width_m = 0.05;
-  weighing.grid_first_m = -0.1;
-  weighing.grid_last_m = 1.0;
-  weighing.runout_sd_m = 0.01;
-  weighing.percent_of_released = true;
+  const testing::MeasurementNoise weighing = testing::dem_trial_weighing();
   const Simulator dem = dem_simulator();
   const MeasuredExperiment measured = testing::weigh(dem(truth), weighing, 70000 + index, "DEM trial " + row.id);
-  const CalibrationReport r = run_calibration(measured, base, dem, trial_options());
+  const CalibrationReport r = run_calibration(measured, base, dem, testing::dem_trial_options());
   Outcome o;
   o.kind = to_string(r.kind);
   o.reason = r.reason;
@@ -124,7 +97,7 @@ TEST(DemCalibrationTrials, ConfusionMatrix) {
                                 {"rolling2", "rolling_resistance", "named", 0.15, 1.0},
                                 {"drift", "", "calibration_drift", 0.0, 1.2}};
   const std::vector<std::string> wanted = split(env_rows ? env_rows : "none,rolling,rolling2,drift");
-  const JobSpec base = reduced_flume();
+  const JobSpec base = testing::dem_trial_flume();
   std::cout << "| row | trials | expected verdict | expected | named (truth) | named (wrong) | ambiguous | unexplained | "
                "no_discrepancy | calibration_drift | value in 95 % interval | gap shrank | seconds |\n"
                "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

@@ -9,54 +9,24 @@
 #include "calibrate/report_json.hpp"
 #include "calibrate/workflow.hpp"
 #include "spec/job_spec_json.hpp"
-#include "support/reduced_flume.hpp"
-#include "synthetic_experiment.hpp"
+#include "dem_trial_setup.hpp"
 
 namespace scree::calibrate {
 namespace {
 
-// The reduced flume of tests/support, run for 1.5 s with 0.8 kg of grains.
-JobSpec reduced_flume() {
-  ParseResult parsed = parse_job_spec(::scree::test::reduced_flume_spec(1.5, 0.8));
-  EXPECT_TRUE(parsed.spec) << format_field_errors(parsed.errors);
-  return *parsed.spec;
-}
-
 TEST(DemEndToEnd, HiddenRollingResistanceIsNamedWithinItsIntervalAndTheW1GapHalves) {
-  const JobSpec base = reduced_flume();
+  const JobSpec base = testing::dem_trial_flume();
   const Simulator dem = dem_simulator();
   JobSpec truth = normalised_for_candidates(base);
   truth.contact.flow_flow.rolling_friction = 0.3;
   truth.run.seed = 777;
-  testing::MeasurementNoise weighing;
-  weighing.bin_width_m = 0.05;
-  weighing.grid_first_m = -0.1;
-  weighing.grid_last_m = 1.0;
-  weighing.runout_sd_m = 0.01;
-  // Weighed as the simulated curves are, in percent of the released mass: renormalised to the
-  // mass on the grid, the "measurement" sits above every simulated curve by the share that left
-  // the channel or lies beyond the grid, a misfit no candidate can close.
-  weighing.percent_of_released = true;
+  const testing::MeasurementNoise weighing = testing::dem_trial_weighing();
   const DepositCurves truth_curves = dem(truth);
   std::cout << "truth: " << truth_curves.cumulative_percent.at("all").back() << " % of the released mass at x = "
             << truth_curves.x_m.back() << " m\n";
   const MeasuredExperiment measured = testing::weigh(truth_curves, weighing, 777, "reduced flume, hidden rolling");
 
-  WorkflowOptions options;
-  // Cohesion is left out: on a flat base a sticky contact stops rolling grains much as rolling
-  // resistance does, and this reduced trial has too few observables to tell them apart.
-  options.candidates = {"rolling_resistance", "released_mass", "base_friction"};
-  // 5 seeds: the critical values come from the calibrated null (noise_model.hpp), and with K
-  // seeds the estimated noise has K - 1 degrees of freedom; with 3 (the earlier version) a
-  // one-parameter statistic has the tail of F(1, 2) and the nested test's critical value was 31
-  // against a chi2 drop of 27 for rolling resistance: called drift.
-  options.seeds = 5;
-  options.probe_multiples = {1.0, 3.0};
-  options.design_levels = 4;
-  options.existing_levels = 1;
-  options.default_noise.quantile_m = 0.01;
-  options.default_noise.runout_m = 0.02;
-  options.threads = 1;
+  const WorkflowOptions options = testing::dem_trial_options();
   const CalibrationReport r = run_calibration(measured, base, dem, options);
   const nlohmann::json j = to_json(r);
   SCOPED_TRACE(j["verdict"].dump() + " gap " + j["gap_test"].dump() + " before " + j["gap_before"]["w1_m"].dump() +
