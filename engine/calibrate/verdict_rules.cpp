@@ -18,7 +18,8 @@ std::string number_text(double v) {
 // A name must be a change that the data support and that closes the gap (issue 15). Each
 // `named` effect is checked: its calibrated value is not its off value, its 95 % interval does
 // not contain the off value, it is not pinned at a bound of its physical range, and the W1 gap
-// of all mass is smaller after the calibration than before, beyond the seed band. A name that fails any rule is refused: when the data
+// of all mass is smaller after the calibration than before, beyond the seed band, and the calibrated
+// model validates on fresh seeds (chi2 within its critical value). A name that fails any rule is refused: when the data
 // are consistent with the effect being absent (off value inside the interval, or at it) and the
 // gap did not shrink, the alarm is not confirmed (no_discrepancy); otherwise nothing in the
 // library explains the gap (unexplained). Every rule's outcome is in the report.
@@ -49,6 +50,18 @@ void apply_verdict_rules(const std::vector<Candidate>& library, CalibrationRepor
                              number_text(c->max_value) + "]" + (at_bound ? ": pinned at a bound, the effect's real size is not known" : "")});
     consistent_with_off = consistent_with_off || at_off;
     refuse = refuse || at_off || at_bound;
+  }
+  // The calibrated model must also pass its own validation on fresh seeds: a name whose model
+  // still misses the measurement beyond the noise explains part of the gap at most. (On the DEM
+  // with rolling resistance 0.15 hidden, 4 of 7 names had validation chi2 above its critical
+  // value, e.g. 112 > 18.8 with W1 0.088 -> 0.021 m.)
+  if (rep.validated) {
+    const bool validates = rep.chi2_after <= rep.chi2_after_critical;
+    rep.rules.push_back({"validates", validates,
+                         "validation chi2 " + number_text(rep.chi2_after) + (validates ? " <= " : " > ") +
+                             number_text(rep.chi2_after_critical) +
+                             (validates ? "" : ": the calibrated model still misses the measurement beyond the noise")});
+    refuse = refuse || !validates;
   }
   if (rep.gap_before.w1_m.contains("all") && rep.gap_after.w1_m.contains("all")) {
     const SeedStat& b = rep.gap_before.w1_m.at("all");

@@ -6,6 +6,9 @@
 //   rolling   grain-grain rolling resistance 0.3 hidden (the base has it off): named
 //   rolling2  the same at 0.15
 //   drift     the base friction 20 % higher (an existing parameter: calibration_drift)
+//   cohesion  grain-grain and grain-base cohesion 2e4 J/m^3 hidden, cohesion in the library: named
+//   outside   the same cohesion hidden, the library without it (an effect outside the library:
+//             any name is a wrong one; unexplained or drift are honest answers)
 // SCREE_DEM_TRIALS=N trials per row (skipped when unset); SCREE_DEM_FIRST=K the first trial index
 // (default 0), so that two processes can share a row. Prints one line per trial and the table
 // with exact 95 % intervals (Clopper-Pearson); docs/calibration.md has the numbers and command.
@@ -30,6 +33,10 @@ struct Row {
   std::string id, truth_effect, expected_kind;
   double rolling_friction = 0.0;
   double base_friction_factor = 1.0;
+  double cohesion_j_m3 = 0.0;     // hidden sjkr cohesion energy density of grain-grain and grain-base contacts
+  bool cohesion_in_library = false;
+  std::uint64_t first_index = 0;  // trial k of this row is measured with seeds from first_index + k
+  double truth_value() const { return truth_effect == "cohesion" ? cohesion_j_m3 : rolling_friction; }
 };
 
 struct Outcome {
@@ -43,11 +50,15 @@ Outcome run_trial(const JobSpec& base, const Row& row, std::uint64_t index) {
   JobSpec truth = normalised_for_candidates(base);
   truth.contact.flow_flow.rolling_friction = row.rolling_friction;
   truth.contact.flow_base.friction *= row.base_friction_factor;
+  truth.contact.flow_flow.cohesion_energy_density_j_m3 = row.cohesion_j_m3;
+  truth.contact.flow_base.cohesion_energy_density_j_m3 = row.cohesion_j_m3;
   truth.run.seed = 50000 + index;  // never a seed of the workflow's own runs (1001.., 9001..)
   const testing::MeasurementNoise weighing = testing::dem_trial_weighing();
   const Simulator dem = dem_simulator();
   const MeasuredExperiment measured = testing::weigh(dem(truth), weighing, 70000 + index, "DEM trial " + row.id);
-  const CalibrationReport r = run_calibration(measured, base, dem, testing::dem_trial_options());
+  WorkflowOptions options = testing::dem_trial_options();
+  if (row.cohesion_in_library) options.candidates.push_back("cohesion");
+  const CalibrationReport r = run_calibration(measured, base, dem, options);
   Outcome o;
   o.kind = to_string(r.kind);
   o.reason = r.reason;
@@ -62,7 +73,7 @@ Outcome run_trial(const JobSpec& base, const Row& row, std::uint64_t index) {
   if (o.truth_named)
     for (const CalibratedParameter& cp : r.calibrated)
       if (cp.id == row.truth_effect && cp.interval_lo && cp.interval_hi)
-        o.in_interval = *cp.interval_lo <= row.rolling_friction && row.rolling_friction <= *cp.interval_hi;
+        o.in_interval = *cp.interval_lo <= row.truth_value() && row.truth_value() <= *cp.interval_hi;
   o.shrank = r.gap_shrank;
   if (r.gap_before.w1_m.contains("all")) o.w1_before = r.gap_before.w1_m.at("all").mean;
   if (r.gap_after.w1_m.contains("all")) o.w1_after = r.gap_after.w1_m.at("all").mean;
@@ -92,11 +103,13 @@ TEST(DemCalibrationTrials, ConfusionMatrix) {
   const char* env_first = std::getenv("SCREE_DEM_FIRST");
   const std::uint64_t first = env_first ? std::strtoull(env_first, nullptr, 10) : 0;
   const char* env_rows = std::getenv("SCREE_DEM_ROWS");
-  const std::vector<Row> all = {{"none", "", "no_discrepancy", 0.0, 1.0},
-                                {"rolling", "rolling_resistance", "named", 0.3, 1.0},
-                                {"rolling2", "rolling_resistance", "named", 0.15, 1.0},
-                                {"drift", "", "calibration_drift", 0.0, 1.2}};
-  const std::vector<std::string> wanted = split(env_rows ? env_rows : "none,rolling,rolling2,drift");
+  const std::vector<Row> all = {{"none", "", "no_discrepancy", 0.0, 1.0, 0.0, false, 0},
+                                {"rolling", "rolling_resistance", "named", 0.3, 1.0, 0.0, false, 1000},
+                                {"rolling2", "rolling_resistance", "named", 0.15, 1.0, 0.0, false, 2000},
+                                {"drift", "", "calibration_drift", 0.0, 1.2, 0.0, false, 3000},
+                                {"cohesion", "cohesion", "named", 0.0, 1.0, 2e4, true, 4000},
+                                {"outside", "", "unexplained", 0.0, 1.0, 2e4, false, 5000}};
+  const std::vector<std::string> wanted = split(env_rows ? env_rows : "none,rolling,rolling2,drift,cohesion,outside");
   const JobSpec base = testing::dem_trial_flume();
   std::cout << "| row | trials | expected verdict | expected | named (truth) | named (wrong) | ambiguous | unexplained | "
                "no_discrepancy | calibration_drift | value in 95 % interval | gap shrank | seconds |\n"
@@ -108,7 +121,7 @@ TEST(DemCalibrationTrials, ConfusionMatrix) {
     std::map<std::string, int> kinds;
     int truth = 0, wrong = 0, interval = 0, shrank = 0;
     for (int k = 0; k < trials; ++k) {
-      const std::uint64_t index = first + static_cast<std::uint64_t>(k) + (row.id == "none" ? 0 : row.id == "rolling" ? 1000 : row.id == "rolling2" ? 2000 : 3000);
+      const std::uint64_t index = row.first_index + first + static_cast<std::uint64_t>(k);
       const Outcome o = run_trial(base, row, index);
       ++kinds[o.kind];
       truth += o.truth_named;

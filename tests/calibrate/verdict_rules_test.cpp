@@ -20,6 +20,8 @@ CalibrationReport named_report(double value, double lo, double hi, double w1_bef
   r.gap_after.w1_m["all"] = SeedStat{w1_after, 0.01, 6};
   r.gap_shrank = shrank;
   r.validated = true;
+  r.chi2_after = 10.0;
+  r.chi2_after_critical = 20.0;
   return r;
 }
 
@@ -35,7 +37,7 @@ TEST(VerdictRules, AGoodNameIsKept) {
   EXPECT_EQ(r.kind, VerdictKind::named);
   EXPECT_EQ(r.effects, std::vector<std::string>{"base_rolling_resistance"});
   EXPECT_TRUE(r.refused_effects.empty());
-  ASSERT_EQ(r.rules.size(), 4u);
+  ASSERT_EQ(r.rules.size(), 5u);
   for (const VerdictRule& v : r.rules) EXPECT_TRUE(v.passed) << v.rule << ": " << v.detail;
 }
 
@@ -88,6 +90,22 @@ TEST(VerdictRules, AGapThatShrankLessThanItsSeedBandRefusesTheName) {
   EXPECT_TRUE(r.effects.empty());
   EXPECT_FALSE(rule(r, "gap_shrank").passed);
   EXPECT_NE(rule(r, "gap_shrank").detail.find("band 0.0115"), std::string::npos) << rule(r, "gap_shrank").detail;
+}
+
+// DEM trial rolling2 2009 (docs/calibration.md): the right family, W1 0.088 -> 0.021 m, but the
+// calibrated model's validation chi2 112 against a critical 18.8: part of the gap is explained,
+// not all of it, so nothing is named with confidence.
+TEST(VerdictRules, ACalibratedModelThatFailsItsValidationRefusesTheName) {
+  CalibrationReport r = named_report(0.2, 0.14, 0.27, 0.088, 0.021, true);
+  r.chi2_after = 112.0;
+  r.chi2_after_critical = 18.8;
+  apply_verdict_rules(candidate_library(), r);
+  EXPECT_EQ(r.kind, VerdictKind::unexplained);
+  EXPECT_TRUE(r.effects.empty());
+  EXPECT_EQ(r.refused_effects, std::vector<std::string>{"base_rolling_resistance"});
+  EXPECT_FALSE(rule(r, "validates").passed);
+  EXPECT_TRUE(rule(r, "gap_shrank").passed);
+  EXPECT_NE(rule(r, "validates").detail.find("112 > 18.8"), std::string::npos) << rule(r, "validates").detail;
 }
 
 TEST(VerdictRules, OtherVerdictsAreLeftAlone) {
