@@ -119,6 +119,7 @@ std::unique_ptr<Executor> make_executor(const ServerOptions& o, const std::strin
   so.memory = o.slurm.memory;
   so.extra_sbatch_args = o.slurm.sbatch_args;
   so.poll_interval_s = o.slurm.poll_interval_s;
+  so.checkpoints = {o.checkpoint_every_s, o.checkpoint_every_min};
   so.cli.bin_dir = o.slurm.bin_dir;
   auto s = std::make_unique<SlurmExecutor>(std::move(so), log);
   slurm = s.get();

@@ -43,7 +43,7 @@ const char* usage_text() {
          "  --job-memory-floor-bytes B  that floor (default 1073741824)\n"
          "  --job-wall-factor F    each run's wall-clock limit: floor + F x estimated CPU-seconds / threads (10)\n"
          "  --job-wall-floor-s S   that floor (default 600)\n"
-         "  --checkpoint-every-s S each local flume run checkpoints every S simulated seconds (default 0.5;\n"
+         "  --checkpoint-every-s S each flume run (local or Slurm) checkpoints every S simulated seconds (default 0.5;\n"
          "                         0: no checkpoints); a run cut off by a crash or restart resumes from it\n"
          "  --checkpoint-every-min M  ... or every M wall minutes, whichever comes first (default 5)\n"
          "  --job-nice N           added to each run's nice value, 0 to 19 (default 10: runs yield the CPU to\n"

@@ -54,6 +54,15 @@ struct ExecutionOutcome {
   std::string error;
 };
 
+// Whether a run of this canonical spec writes checkpoints: flume runs do; a repose test is short
+// and has no checkpoint format (scree-sim refuses --checkpoint for it). A spec that does not
+// parse is left to scree-sim to refuse, as a flume spec.
+inline bool spec_checkpoints(const std::string& spec_json) {
+  const nlohmann::json spec = nlohmann::json::parse(spec_json, nullptr, false);
+  return !spec.is_object() || !spec.contains("scenario") || !spec["scenario"].is_string() ||
+         spec["scenario"].get<std::string>() == "flume";
+}
+
 // Called with each progress object the run reports (scree-sim --json-progress lines).
 using ProgressCallback = std::function<void(const nlohmann::json&)>;
 

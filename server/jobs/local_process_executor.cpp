@@ -204,11 +204,8 @@ LocalProcessExecutor::LocalProcessExecutor(std::string sim_path, std::filesystem
 
 ExecutionOutcome LocalProcessExecutor::run(const ExecutionRequest& request, const ProgressCallback& on_progress,
                                            const StopSignal& stop) {
-  // Only flume runs checkpoint (a repose test is short and has no checkpoint format).
-  const nlohmann::json spec = nlohmann::json::parse(request.spec_json, nullptr, false);
-  const bool flume = !spec.is_object() || spec.value("scenario", std::string("flume")) == "flume";
   std::filesystem::path checkpoint;
-  if (flume && checkpoints_.every_s > 0.0) {
+  if (spec_checkpoints(request.spec_json) && checkpoints_.every_s > 0.0) {
     std::error_code ec;
     std::filesystem::create_directories(work_dir_ / "checkpoints", ec);
     if (!ec) checkpoint = work_dir_ / "checkpoints" / ("job-" + std::to_string(request.job_id) + ".ckpt");

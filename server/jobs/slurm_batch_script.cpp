@@ -1,21 +1,51 @@
 #include "jobs/slurm_batch_script.hpp"
 
+#include <cstdio>
+
 namespace scree::server {
 
 namespace {
 
-// The part every script shares, once `dir` is set.
-std::string run_part(const std::string& sim_path, int threads) {
+std::string number_word(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// The part every script shares, once `dir` and `checkpointed` (1 or 0) are set.
+std::string run_part(const std::string& sim_path, int threads, SlurmCheckpointEvery every) {
   // Idle OpenMP threads sleep instead of spinning unless the site set a policy: cluster nodes
   // are often shared, and spinning waits slowed shared 2-thread runs about tenfold here
   // (docs/performance.md; the local executor does the same).
   return "export OMP_WAIT_POLICY=\"${OMP_WAIT_POLICY:-passive}\"\n"
          "cd \"$dir\" || exit 1\n"
-         "rm -f \"$dir/exit_code\" \"$dir/exit_code.tmp\"\n" +
-         shell_quote(sim_path) + " run \"$dir/spec.json\" --out \"$dir/result.json\" --threads " +
-         std::to_string(threads) +
-         " --json-progress >\"$dir/progress.jsonl\" 2>\"$dir/stderr.txt\"\n"
-         "code=$?\n"
+         "rm -f \"$dir/exit_code\" \"$dir/exit_code.tmp\"\n"
+         "checkpoint=\"$dir/checkpoint.ckpt\"\n"
+         "extra=()\n"
+         "if [ \"$checkpointed\" = 1 ]; then\n"
+         "  extra=(--checkpoint \"$checkpoint\" --checkpoint-every-s " + number_word(every.simulated_s) +
+         " --checkpoint-every-min " + number_word(every.wall_min) + ")\n"
+         "else\n"
+         "  rm -f \"$checkpoint\"\n"
+         "fi\n"
+         "run_sim() {\n"
+         "  " + shell_quote(sim_path) + " run \"$dir/spec.json\" --out \"$dir/result.json\" --threads " +
+         std::to_string(threads) + " --json-progress \"${extra[@]}\" \"$@\" >\"$dir/progress.jsonl\" 2>\"$dir/stderr.txt\"\n"
+         "}\n"
+         "if [ \"$checkpointed\" = 1 ] && [ -s \"$checkpoint\" ]; then\n"
+         "  echo \"scree: resuming from $checkpoint (Slurm restart count ${SLURM_RESTART_COUNT:-0})\"\n"
+         "  run_sim --resume \"$checkpoint\"\n"
+         "  code=$?\n"
+         "  if [ \"$code\" = 2 ] && grep -q \"cannot resume\" \"$dir/stderr.txt\"; then\n"
+         "    echo \"scree: the checkpoint was refused ($(tail -n 1 \"$dir/stderr.txt\")); starting from t = 0\"\n"
+         "    rm -f \"$checkpoint\"\n"
+         "    run_sim\n"
+         "    code=$?\n"
+         "  fi\n"
+         "else\n"
+         "  run_sim\n"
+         "  code=$?\n"
+         "fi\n"
          "echo \"$code\" >\"$dir/exit_code.tmp\" && mv -f \"$dir/exit_code.tmp\" \"$dir/exit_code\"\n"
          "exit \"$code\"\n";
 }
@@ -35,25 +65,32 @@ std::filesystem::path slurm_job_dir(const std::filesystem::path& work_dir, std::
   return work_dir / ("job-" + std::to_string(job_id));
 }
 
-std::string single_job_script(const std::string& sim_path, const std::filesystem::path& job_dir, int threads) {
+std::string single_job_script(const std::string& sim_path, const std::filesystem::path& job_dir, int threads,
+                              bool checkpointed, SlurmCheckpointEvery every) {
+  const bool on = checkpointed && every.simulated_s > 0.0;
   return "#!/bin/bash\n"
          "# Written by scree-server: runs scree-sim on one job spec (exit code 0 ok, 2 invalid spec, 1 failed).\n"
-         "dir=" + shell_quote(job_dir.string()) + "\n" + run_part(sim_path, threads);
+         "dir=" + shell_quote(job_dir.string()) + "\n"
+         "checkpointed=" + (on ? "1" : "0") + "\n" + run_part(sim_path, threads, every);
 }
 
 std::string array_job_script(const std::string& sim_path, const std::filesystem::path& work_dir,
-                             const std::vector<std::int64_t>& job_ids, int threads) {
-  std::string ids;
-  for (const std::int64_t id : job_ids) {
-    if (!ids.empty()) ids += ' ';
-    ids += std::to_string(id);
+                             const std::vector<std::int64_t>& job_ids, int threads,
+                             const std::vector<bool>& checkpointed, SlurmCheckpointEvery every) {
+  std::string ids, flags;
+  for (std::size_t i = 0; i < job_ids.size(); ++i) {
+    if (!ids.empty()) ids += ' ', flags += ' ';
+    ids += std::to_string(job_ids[i]);
+    flags += i < checkpointed.size() && checkpointed[i] && every.simulated_s > 0.0 ? "1" : "0";
   }
   return "#!/bin/bash\n"
          "# Written by scree-server: task i of this array runs scree-sim on the spec of job_ids[i].\n"
          "job_ids=(" + ids + ")\n"
+         "checkpointed_jobs=(" + flags + ")\n"
          "id=\"${job_ids[${SLURM_ARRAY_TASK_ID:?not an array task}]}\"\n"
          "[ -n \"$id\" ] || { echo \"no job for array task $SLURM_ARRAY_TASK_ID\" >&2; exit 1; }\n"
-         "dir=" + shell_quote(work_dir.string()) + "/job-\"$id\"\n" + run_part(sim_path, threads);
+         "checkpointed=\"${checkpointed_jobs[$SLURM_ARRAY_TASK_ID]}\"\n"
+         "dir=" + shell_quote(work_dir.string()) + "/job-\"$id\"\n" + run_part(sim_path, threads, every);
 }
 
 }  // namespace scree::server

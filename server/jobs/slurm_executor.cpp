@@ -82,7 +82,10 @@ SlurmExecutor::SlurmExecutor(SlurmExecutorOptions options, Log& log)
     : options_(std::move(options)), cli_(options_.cli), log_(log) {}
 
 std::vector<std::string> SlurmExecutor::common_sbatch_args(int threads) const {
-  std::vector<std::string> a = {"--nodes=1", "--ntasks=1", "--cpus-per-task=" + std::to_string(std::max(threads, 1))};
+  // --requeue: a job the cluster requeues (preemption, node failure) runs again and resumes from
+  // its checkpoint, whatever the site's JobRequeue default.
+  std::vector<std::string> a = {"--nodes=1", "--ntasks=1", "--cpus-per-task=" + std::to_string(std::max(threads, 1)),
+                                "--requeue"};
   if (!options_.partition.empty()) a.push_back("--partition=" + options_.partition);
   if (!options_.account.empty()) a.push_back("--account=" + options_.account);
   if (!options_.time_limit.empty()) a.push_back("--time=" + options_.time_limit);
@@ -94,12 +97,17 @@ std::vector<std::string> SlurmExecutor::common_sbatch_args(int threads) const {
 std::string SlurmExecutor::prepare_dir(const ExecutionRequest& request) const {
   const fs::path dir = slurm_job_dir(options_.work_dir, request.job_id);
   std::error_code ec;
-  fs::remove_all(dir, ec);
+  // Everything of an earlier attempt goes but its checkpoint: a job submitted again resumes from
+  // it (scree-sim refuses one of another spec or build, and the script then starts from t = 0).
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.path().filename() != "checkpoint.ckpt") fs::remove_all(entry.path(), ec);
+  ec.clear();
   fs::create_directories(dir, ec);
   if (ec) return "cannot create " + dir.string() + ": " + ec.message();
   if (!write_text(dir / "spec.json", request.spec_json)) return "cannot write " + (dir / "spec.json").string();
   const fs::path script = dir / "job.sh";
-  if (!write_text(script, single_job_script(options_.sim_path, dir, request.threads)))
+  if (!write_text(script, single_job_script(options_.sim_path, dir, request.threads, spec_checkpoints(request.spec_json),
+                                            options_.checkpoints)))
     return "cannot write " + script.string();
   fs::permissions(script, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read, ec);
   return "";
@@ -114,17 +122,32 @@ fs::path SlurmExecutor::slurm_output(const std::string& slurm_job_id, std::int64
 ExecutionOutcome SlurmExecutor::run(const ExecutionRequest& request, const ProgressCallback& on_progress,
                                     const StopSignal& stop) {
   const std::string job = "job " + std::to_string(request.job_id);
+  bool lost = false;
+  ExecutionOutcome outcome;
   if (!request.external_id.empty()) {
     log_.info(job + ": re-attaching to Slurm job " + request.external_id);
-    return follow(request, request.external_id, on_progress, stop);
+    outcome = follow(request, request.external_id, on_progress, stop, lost);
+  } else {
+    outcome = submit_and_follow(request, on_progress, stop, lost);
   }
+  for (int resubmits = 0; lost && resubmits < options_.max_resubmits; ++resubmits) {
+    log_.info(job + ": " + outcome.error + "; submitting it again (" + std::to_string(resubmits + 1) + " of at most " +
+              std::to_string(options_.max_resubmits) + "), to resume from its checkpoint");
+    outcome = submit_and_follow(request, on_progress, stop, lost);
+  }
+  return outcome;
+}
+
+ExecutionOutcome SlurmExecutor::submit_and_follow(const ExecutionRequest& request, const ProgressCallback& on_progress,
+                                                  const StopSignal& stop, bool& lost) {
+  const std::string job = "job " + std::to_string(request.job_id);
   const fs::path dir = slurm_job_dir(options_.work_dir, request.job_id);
   const std::string name = options_.job_name_prefix + "-" + std::to_string(request.job_id);
   // A server that died between sbatch and storing the id left a Slurm job with no record: adopt it.
   if (const auto active = cli_.active_jobs(name, dir.string()); active && active->size() == 1) {
     log_.info(job + ": adopting Slurm job " + active->front() + " (submitted before a crash, id not stored)");
     if (request.on_external_id) request.on_external_id(active->front());
-    return follow(request, active->front(), on_progress, stop);
+    return follow(request, active->front(), on_progress, stop, lost);
   }
   if (const std::string error = prepare_dir(request); !error.empty())
     return {ExecutionStatus::failed, "", error};
@@ -137,7 +160,7 @@ ExecutionOutcome SlurmExecutor::run(const ExecutionRequest& request, const Progr
     return {ExecutionStatus::failed, "", "cannot submit to Slurm: " + submitted.error};
   log_.info(job + " submitted as Slurm job " + submitted.job_id);
   if (request.on_external_id) request.on_external_id(submitted.job_id);
-  return follow(request, submitted.job_id, on_progress, stop);
+  return follow(request, submitted.job_id, on_progress, stop, lost);
 }
 
 ArraySubmission SlurmExecutor::submit_array(const std::vector<ExecutionRequest>& runs, int max_parallel) {
@@ -148,6 +171,7 @@ ArraySubmission SlurmExecutor::submit_array(const std::vector<ExecutionRequest>&
   }
   int threads = 1;
   std::vector<std::int64_t> ids;
+  std::vector<bool> checkpointed;
   for (const ExecutionRequest& r : runs) {
     if (const std::string error = prepare_dir(r); !error.empty()) {
       out.error = error;
@@ -155,12 +179,14 @@ ArraySubmission SlurmExecutor::submit_array(const std::vector<ExecutionRequest>&
     }
     threads = std::max(threads, r.threads);
     ids.push_back(r.job_id);
+    checkpointed.push_back(spec_checkpoints(r.spec_json));
   }
   const fs::path arrays = options_.work_dir / "arrays";
   std::error_code ec;
   fs::create_directories(arrays, ec);
   const fs::path script = arrays / ("array-" + std::to_string(ids.front()) + "-" + std::to_string(ids.size()) + ".sh");
-  if (ec || !write_text(script, array_job_script(options_.sim_path, options_.work_dir, ids, threads))) {
+  if (ec || !write_text(script, array_job_script(options_.sim_path, options_.work_dir, ids, threads, checkpointed,
+                                                        options_.checkpoints))) {
     out.error = "cannot write " + script.string();
     return out;
   }
@@ -186,7 +212,8 @@ ArraySubmission SlurmExecutor::submit_array(const std::vector<ExecutionRequest>&
 }
 
 ExecutionOutcome SlurmExecutor::follow(const ExecutionRequest& request, const std::string& slurm_job_id,
-                                       const ProgressCallback& on_progress, const StopSignal& stop) {
+                                       const ProgressCallback& on_progress, const StopSignal& stop, bool& lost) {
+  lost = false;
   const fs::path dir = slurm_job_dir(options_.work_dir, request.job_id);
   const std::string job = "job " + std::to_string(request.job_id) + " (Slurm job " + slurm_job_id + ")";
   ProgressTail tail(dir / "progress.jsonl");
@@ -207,6 +234,7 @@ ExecutionOutcome SlurmExecutor::follow(const ExecutionRequest& request, const st
     facts.slurm_out_tail = last_lines(read_text(slurm_output(slurm_job_id, request.job_id)).value_or(""), 5);
     facts.dir = dir.string();
     const SlurmVerdict verdict = decide_slurm_outcome(facts);
+    lost = !cancel_sent && facts.info && !facts.has_result && is_lost_slurm_state(facts.info->state);
     ExecutionOutcome outcome{verdict.status, "", verdict.error};
     if (verdict.status == ExecutionStatus::succeeded) {
       const auto result = read_text(dir / "result.json");
@@ -249,6 +277,9 @@ ExecutionOutcome SlurmExecutor::follow(const ExecutionRequest& request, const st
         last_error = q.error;
       } else {
         last_error.clear();
+        // Requeued (preemption, node failure, scontrol requeue): the exit code of the stopped attempt
+        // does not end the job; the script runs again and resumes from its checkpoint.
+        if (q.info.state == "PENDING" || q.info.state.rfind("REQUEUE", 0) == 0) exit_seen_at.reset();
         if (q.info.state != last_state) {
           log_.info(job + ": " + q.info.state + (q.info.reason.empty() ? "" : " (" + q.info.reason + ")"));
           if (q.info.state == "PENDING" && on_progress) on_progress({{"phase", "pending"}, {"fraction", 0.0}});

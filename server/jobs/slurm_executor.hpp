@@ -5,12 +5,20 @@
 // state from scontrol (sacct once slurmctld has forgotten the job), the outcome from the state
 // and the files (slurm_outcome.hpp). Cancel = scancel. Shutdown leaves the Slurm job running:
 // the job goes back to the queue with its Slurm id, and the next server re-attaches to it.
+//
+// Long runs survive the cluster: flume jobs checkpoint into their directory (slurm_batch_script.hpp)
+// and are submitted with --requeue, so a job that Slurm requeues (preemption with
+// PreemptMode=REQUEUE, a node failure, `scontrol requeue`) runs its script again and resumes from
+// the newest checkpoint. A job that ends PREEMPTED, NODE_FAIL or BOOT_FAIL instead (the site does
+// not requeue) is submitted again, up to max_resubmits times, keeping its checkpoint; the result's
+// stats.resumed_at_s says from which simulated time the run went on.
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "jobs/executor.hpp"
+#include "jobs/slurm_batch_script.hpp"
 #include "jobs/slurm_cli.hpp"
 #include "util/log.hpp"
 
@@ -27,6 +35,8 @@ struct SlurmExecutorOptions {
   std::string job_name_prefix = "scree";       // Slurm job name: PREFIX-ID
   double poll_interval_s = 2.0;    // s between scontrol queries of a job
   double cancel_wait_s = 60.0;     // s to wait for a cancelled job to end before giving up on it
+  SlurmCheckpointEvery checkpoints;  // flume jobs' checkpoints (simulated_s 0: none)
+  int max_resubmits = 3;           // new submissions of a job the cluster lost (preempted, node failure)
   SlurmCliOptions cli;
 };
 
@@ -57,8 +67,12 @@ class SlurmExecutor final : public Executor {
  private:
   std::vector<std::string> common_sbatch_args(int threads) const;
   std::string prepare_dir(const ExecutionRequest& request) const;  // "" or why not
+  ExecutionOutcome submit_and_follow(const ExecutionRequest& request, const ProgressCallback& on_progress,
+                                     const StopSignal& stop, bool& lost);
+  // `lost`: the cluster ended the job without running it to its end (PREEMPTED, NODE_FAIL,
+  // BOOT_FAIL) and it was not cancelled: worth submitting again.
   ExecutionOutcome follow(const ExecutionRequest& request, const std::string& slurm_job_id,
-                          const ProgressCallback& on_progress, const StopSignal& stop);
+                          const ProgressCallback& on_progress, const StopSignal& stop, bool& lost);
   std::filesystem::path slurm_output(const std::string& slurm_job_id, std::int64_t job_id) const;
 
   SlurmExecutorOptions options_;

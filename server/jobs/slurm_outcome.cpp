@@ -35,6 +35,10 @@ bool is_final_slurm_state(const std::string& state) {
   return false;
 }
 
+bool is_lost_slurm_state(const std::string& state) {
+  return state == "PREEMPTED" || state == "NODE_FAIL" || state == "BOOT_FAIL";
+}
+
 SlurmVerdict decide_slurm_outcome(const SlurmRunFacts& f) {
   const std::string state = f.info ? f.info->state : "";
   if (f.cancel_requested && (state == "CANCELLED" || !f.exit_code || !f.info))

@@ -9,8 +9,8 @@
 //   CANCELLED              cancelled              "cancelled outside Scree" unless Scree asked
 //   TIMEOUT                failed                 ran past its time limit
 //   OUT_OF_MEMORY          failed                 ran out of memory
-//   NODE_FAIL              failed                 the node failed
-//   PREEMPTED              failed                 preempted by another job
+//   NODE_FAIL              failed                 the node failed (the executor first submits it again)
+//   PREEMPTED              failed                 preempted by another job (submitted again first)
 //   BOOT_FAIL, DEADLINE    failed                 the state and Slurm's reason
 //
 // scree-sim's own exit code (written by the batch script) wins over the Slurm state when it is
@@ -27,6 +27,11 @@ namespace scree::server {
 // NODE_FAIL, OUT_OF_MEMORY, PREEMPTED, BOOT_FAIL, DEADLINE, REVOKED); PENDING, RUNNING,
 // COMPLETING, SUSPENDED, REQUEUED, ... are still active.
 bool is_final_slurm_state(const std::string& state);
+
+// Final states in which the cluster, not the run, ended the job (PREEMPTED, NODE_FAIL, BOOT_FAIL):
+// submitting it again may finish it.
+bool is_lost_slurm_state(const std::string& state);
+
 
 struct SlurmRunFacts {
   std::string slurm_job_id;

@@ -267,6 +267,55 @@ TEST_F(SlurmCluster, JobWhoseIdWasNeverStoredIsAdoptedNotSubmittedAgain) {
   EXPECT_EQ(outcome.status, ExecutionStatus::succeeded) << outcome.error;
 }
 
+// Slurm requeues a running job (as a preemption with PreemptMode=REQUEUE or a node failure
+// does): the batch script runs again and resumes from the checkpoint of the first attempt, and
+// the result equals an uninterrupted run's.
+TEST_F(SlurmCluster, RequeuedJobResumesFromItsCheckpointWithTheSameResult) {
+  constexpr double kFlowTimeS = 4.0;
+  TempDir dir;
+  const auto db = dir.path() / "requeue.db";
+  const auto work = dir.path() / "work";
+  ServerProcess server{{db, 1, slurm_args(work, {"--checkpoint-every-s", "0.1"})}};
+  const long long id = submit(server.port(), tiny_spec("slurm-requeued", {}, kFlowTimeS));
+  const fs::path checkpoint = work / ("job-" + std::to_string(id)) / "checkpoint.ckpt";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  for (;;) {
+    const nlohmann::json job = http(server.port(), "GET", "/v1/jobs/" + std::to_string(id)).json();
+    const nlohmann::json p = job.value("progress", nlohmann::json::object());
+    if (p.value("phase", nlohmann::json()) == "flowing" && p.value("time_s", nlohmann::json(0.0)).is_number() &&
+        p["time_s"].get<double>() >= 0.35 && fs::exists(checkpoint))
+      break;
+    ASSERT_NE(job["status"], "succeeded") << "the run ended before it could be requeued: " << job.dump();
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << job.dump();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  const std::string slurm_id = stored_slurm_id(db, id);
+  ASSERT_FALSE(slurm_id.empty());
+  const CommandResult requeued = run_command({"scontrol", "requeue", slurm_id});
+  ASSERT_TRUE(requeued.ok()) << requeued.describe("scontrol requeue");
+  // Slurm holds a requeued job back for about two minutes (its BeginTime); let it start now.
+  // (Only a PENDING job takes the new start time; it is REQUEUED for a moment first.)
+  ASSERT_FALSE(wait_for_slurm_state(db, id, "PENDING", 30.0).empty()) << "the requeued job never became PENDING";
+  const CommandResult released = run_command({"scontrol", "update", "JobId=" + slurm_id, "StartTime=now"});
+  ASSERT_TRUE(released.ok()) << released.describe("scontrol update");
+  const auto done = wait_for_status(server.port(), id, {"succeeded", "failed", "cancelled"}, 240);
+  ASSERT_EQ(done["status"], "succeeded") << done.dump();
+  EXPECT_EQ(stored_slurm_id(db, id), slurm_id) << "the requeued job is the same Slurm job";
+  const nlohmann::json resumed = http(server.port(), "GET", "/v1/jobs/" + std::to_string(id) + "/result").json();
+  ASSERT_TRUE(resumed["stats"]["resumed_at_s"].is_number()) << resumed["stats"].dump();
+  EXPECT_GE(resumed["stats"]["resumed_at_s"].get<double>(), 0.1);
+  EXPECT_FALSE(fs::exists(checkpoint.parent_path())) << "a finished job's directory stays";
+
+  ServerProcess local{{dir.path() / "local.db", 1}};
+  const long long whole_id = submit(local.port(), tiny_spec("slurm-requeued", {}, kFlowTimeS));
+  ASSERT_EQ(wait_for_status(local.port(), whole_id, {"succeeded", "failed"}, 240)["status"], "succeeded");
+  const nlohmann::json whole = http(local.port(), "GET", "/v1/jobs/" + std::to_string(whole_id) + "/result").json();
+  EXPECT_TRUE(whole["stats"]["resumed_at_s"].is_null());
+  EXPECT_EQ(resumed["deposit"], whole["deposit"]);
+  EXPECT_EQ(resumed["runout"], whole["runout"]);
+  EXPECT_EQ(resumed["series"], whole["series"]);
+}
+
 TEST_F(SlurmCluster, BatchGoesOutAsOneJobArray) {
   TempDir dir;
   Log log;

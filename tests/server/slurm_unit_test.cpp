@@ -156,6 +156,81 @@ TEST(SlurmScript, OpenMpThreadsWaitPassivelyUnlessTheSiteChose) {
   std::filesystem::remove_all(dir);
 }
 
+// A flume job's script checkpoints, resumes from a checkpoint it finds, and starts again from
+// t = 0 when scree-sim refuses it; other jobs' scripts pass no checkpoint at all.
+TEST(SlurmScript, CheckpointsAndResumesAndStartsAgainWhenTheCheckpointIsRefused) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("scree-slurm-ckpt-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path fake_sim = dir / "fake-sim";
+  {
+    // Records its arguments; refuses --resume while dir/refuse exists, as scree-sim refuses a
+    // checkpoint of another spec (exit 2, "cannot resume: ...").
+    std::ofstream f(fake_sim);
+    f << "#!/bin/sh\necho \"$*\" >> \"" << (dir / "calls").string() << "\"\n"
+      << "case \"$*\" in *--resume*) [ -e \"" << (dir / "refuse").string()
+      << "\" ] && { echo 'cannot resume: the checkpoint is of another job spec' >&2; exit 2; };; esac\n"
+      << "echo '{}' > \"$4\"\n";
+  }
+  std::filesystem::permissions(fake_sim, std::filesystem::perms::owner_all);
+  const auto run_script = [&](const std::string& script) {
+    std::filesystem::remove(dir / "calls");
+    {
+      std::ofstream f(dir / "job.sh");
+      f << script;
+    }
+    EXPECT_EQ(std::system(("bash " + shell_quote((dir / "job.sh").string()) + " > /dev/null").c_str()), 0);
+    std::ifstream in(dir / "calls");
+    std::vector<std::string> calls;
+    for (std::string line; std::getline(in, line);) calls.push_back(line);
+    std::ifstream code(dir / "exit_code");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(code), {}), "0\n");
+    return calls;
+  };
+  const std::string ckpt = (dir / "checkpoint.ckpt").string();
+  const SlurmCheckpointEvery every{0.25, 7.0};
+
+  auto calls = run_script(single_job_script(fake_sim.string(), dir, 1, false, every));
+  ASSERT_EQ(calls.size(), 1u);
+  EXPECT_EQ(calls[0].find("--checkpoint"), std::string::npos) << calls[0];
+
+  calls = run_script(single_job_script(fake_sim.string(), dir, 1, true, every));
+  ASSERT_EQ(calls.size(), 1u);
+  EXPECT_NE(calls[0].find("--checkpoint " + ckpt + " --checkpoint-every-s 0.25 --checkpoint-every-min 7"), std::string::npos)
+      << calls[0];
+  EXPECT_EQ(calls[0].find("--resume"), std::string::npos) << "no checkpoint yet: " << calls[0];
+
+  { std::ofstream(ckpt) << "state"; }  // a requeued job finds the checkpoint of its first attempt
+  calls = run_script(single_job_script(fake_sim.string(), dir, 1, true, every));
+  ASSERT_EQ(calls.size(), 1u);
+  EXPECT_NE(calls[0].find("--resume " + ckpt), std::string::npos) << calls[0];
+  EXPECT_TRUE(std::filesystem::exists(ckpt));
+
+  { std::ofstream(dir / "refuse") << ""; }
+  calls = run_script(single_job_script(fake_sim.string(), dir, 1, true, every));
+  ASSERT_EQ(calls.size(), 2u) << "refused, then again from t = 0";
+  EXPECT_NE(calls[0].find("--resume"), std::string::npos);
+  EXPECT_EQ(calls[1].find("--resume"), std::string::npos) << calls[1];
+  EXPECT_FALSE(std::filesystem::exists(ckpt)) << "a refused checkpoint is removed";
+
+  // Checkpoints off (every 0 s): none, and a stale file is not resumed from.
+  { std::ofstream(ckpt) << "state"; }
+  calls = run_script(single_job_script(fake_sim.string(), dir, 1, true, SlurmCheckpointEvery{0.0, 5.0}));
+  ASSERT_EQ(calls.size(), 1u);
+  EXPECT_EQ(calls[0].find("--checkpoint"), std::string::npos) << calls[0];
+
+  // An array: each task by its own job's flag.
+  const std::string a = array_job_script("scree-sim", "/w", {7, 9}, 1, {true, false}, every);
+  EXPECT_NE(a.find("checkpointed_jobs=(1 0)"), std::string::npos) << a;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SlurmOutcome, TheClusterLosingAJobIsWorthAnotherSubmission) {
+  for (const char* s : {"PREEMPTED", "NODE_FAIL", "BOOT_FAIL"}) EXPECT_TRUE(is_lost_slurm_state(s)) << s;
+  for (const char* s : {"COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "OUT_OF_MEMORY", "RUNNING", "PENDING"})
+    EXPECT_FALSE(is_lost_slurm_state(s)) << s;
+}
+
 TEST(ProcessRunner, ArgvIsNeverReparsed) {
   const CommandResult r = run_command({"printf", "%s|", "a b", "$(echo injected)", ";ls"});
   ASSERT_TRUE(r.ok()) << r.error;
