@@ -2,18 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "core/number_text.hpp"
 
 namespace scree::calibrate {
-namespace {
-
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
-}  // namespace
 
 // A name must be a change that the data support and that closes the gap (issue 15). Each
 // `named` effect is checked: its calibrated value is not its off value, its 95 % interval does

@@ -1,18 +1,13 @@
 #include "api/admission.hpp"
 
-#include <cstdio>
-
+#include "core/number_text.hpp"
 #include "http/problem.hpp"
 
 namespace scree::server {
 
 namespace {
 
-std::string g3(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
-}
+std::string g3(double v) { return number_text(v, 3); }
 
 nlohmann::json limits_json(const AdmissionLimits& l) {
   return {{"max_grains", l.max_grains},

@@ -1,16 +1,10 @@
 #include "jobs/slurm_batch_script.hpp"
 
-#include <cstdio>
+#include "core/number_text.hpp"
 
 namespace scree::server {
 
 namespace {
-
-std::string number_word(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 // The part every script shares, once `dir` and `checkpointed` (1 or 0) are set.
 std::string run_part(const std::string& sim_path, int threads, SlurmCheckpointEvery every) {
@@ -23,8 +17,8 @@ std::string run_part(const std::string& sim_path, int threads, SlurmCheckpointEv
          "checkpoint=\"$dir/checkpoint.ckpt\"\n"
          "extra=()\n"
          "if [ \"$checkpointed\" = 1 ]; then\n"
-         "  extra=(--checkpoint \"$checkpoint\" --checkpoint-every-s " + number_word(every.simulated_s) +
-         " --checkpoint-every-min " + number_word(every.wall_min) + ")\n"
+         "  extra=(--checkpoint \"$checkpoint\" --checkpoint-every-s " + number_text(every.simulated_s, 9) +
+         " --checkpoint-every-min " + number_text(every.wall_min, 9) + ")\n"
          "else\n"
          "  rm -f \"$checkpoint\"\n"
          "fi\n"
