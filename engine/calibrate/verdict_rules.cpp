@@ -7,6 +7,24 @@
 
 namespace scree::calibrate {
 
+namespace {
+
+// A name is a name among the effects screened. On the DEM, cohesion hidden while only rolling
+// resistance, released mass and base friction were screened was named rolling_resistance in 6
+// of 15 trials (docs/calibration.md): on a flat base both stop grains alike. The reason says
+// which effects of the library were left out, so that a reader knows what the name excludes.
+void note_unscreened_effects(const std::vector<Candidate>& screened, CalibrationReport& rep) {
+  std::string left_out;
+  for (const Candidate& c : candidate_library())
+    if (c.off_value && std::none_of(screened.begin(), screened.end(), [&](const Candidate& x) { return x.id == c.id; }))
+      left_out += (left_out.empty() ? "" : ", ") + c.id;
+  if (!left_out.empty())
+    rep.reason += "; not screened: " + left_out +
+                  " (an effect outside the screen whose deposit signature resembles this one's would be named as it)";
+}
+
+}  // namespace
+
 // A name must be a change that the data support and that closes the gap (issue 15). Each
 // `named` effect is checked: its calibrated value is not its off value, its 95 % interval does
 // not contain the off value, it is not pinned at a bound of its physical range, and the W1 gap
@@ -71,7 +89,10 @@ void apply_verdict_rules(const std::vector<Candidate>& library, CalibrationRepor
     refuse = refuse || !smaller;
     gap_grew = !(rep.validated && a.mean < b.mean);
   }
-  if (!refuse) return;
+  if (!refuse) {
+    note_unscreened_effects(library, rep);
+    return;
+  }
   std::string failed;
   for (const VerdictRule& r : rep.rules)
     if (!r.passed) failed += (failed.empty() ? "" : "; ") + r.rule + " (" + r.detail + ")";

@@ -108,6 +108,22 @@ TEST(VerdictRules, ACalibratedModelThatFailsItsValidationRefusesTheName) {
   EXPECT_NE(rule(r, "validates").detail.find("112 > 18.8"), std::string::npos) << rule(r, "validates").detail;
 }
 
+// A name among a few screened effects says which effects of the library it did not consider.
+TEST(VerdictRules, ANameFromARestrictedScreenSaysWhatWasNotScreened) {
+  std::vector<Candidate> screened;
+  for (const Candidate& c : candidate_library())
+    if (c.id == "base_rolling_resistance" || c.id == "base_friction") screened.push_back(c);
+  CalibrationReport r = named_report(0.2, 0.14, 0.27, 0.10, 0.03, true);
+  apply_verdict_rules(screened, r);
+  EXPECT_EQ(r.kind, VerdictKind::named);
+  EXPECT_NE(r.reason.find("not screened: rolling_resistance, base_roughness"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("cohesion"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.reason.find("base_friction"), std::string::npos) << "base_friction was screened: " << r.reason;
+  CalibrationReport whole = named_report(0.2, 0.14, 0.27, 0.10, 0.03, true);
+  apply_verdict_rules(candidate_library(), whole);
+  EXPECT_EQ(whole.reason.find("not screened"), std::string::npos) << whole.reason;
+}
+
 TEST(VerdictRules, OtherVerdictsAreLeftAlone) {
   CalibrationReport r = named_report(0.0, 0.0, 0.1, 0.2, 0.3, false);
   r.kind = VerdictKind::calibration_drift;
