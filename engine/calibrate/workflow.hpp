@@ -92,7 +92,7 @@ struct HoldOutResult {
 
 // One of the rules a `named` verdict must pass (issue 15): whether it held, and why.
 struct VerdictRule {
-  std::string rule;    // "effect_off_value", "interval_covers_off_value", "range_bound", "gap_shrank"
+  std::string rule;    // "effect_off_value", "interval_covers_off_value", "range_bound", "validates", "gap_shrank"
   bool passed = true;
   std::string detail;  // the numbers it was decided on
 };

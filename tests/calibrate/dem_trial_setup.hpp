@@ -32,7 +32,8 @@ inline MeasurementNoise dem_trial_weighing() {
 }
 
 // Cohesion is left out: on a flat base a sticky contact stops rolling grains much as rolling
-// resistance does, and this reduced trial has too few observables to tell them apart. 5 seeds:
+// resistance does, and this reduced trial has too few observables to tell them apart (the
+// confusion rows `cohesion` and `outside` measure what that does). 5 seeds:
 // the critical values come from the calibrated null (noise_model.hpp), and with K seeds the
 // estimated noise has K - 1 degrees of freedom; with 3 (an earlier version) a one-parameter
 // statistic has the tail of F(1, 2) and the nested test's critical value was 31 against a chi2
