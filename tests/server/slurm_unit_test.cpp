@@ -13,6 +13,7 @@
 #include "jobs/process_runner.hpp"
 #include "jobs/slurm_batch_script.hpp"
 #include "jobs/slurm_cli.hpp"
+#include "jobs/slurm_executor.hpp"
 #include "jobs/slurm_outcome.hpp"
 #include "jobs/worker_pool.hpp"
 #include "options.hpp"
@@ -229,6 +230,64 @@ TEST(SlurmOutcome, TheClusterLosingAJobIsWorthAnotherSubmission) {
   for (const char* s : {"PREEMPTED", "NODE_FAIL", "BOOT_FAIL"}) EXPECT_TRUE(is_lost_slurm_state(s)) << s;
   for (const char* s : {"COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "OUT_OF_MEMORY", "RUNNING", "PENDING"})
     EXPECT_FALSE(is_lost_slurm_state(s)) << s;
+}
+
+// A cluster that ends a job PREEMPTED (a site without requeue): the executor submits it again,
+// the new attempt finds the first one's checkpoint and resumes from it. The cluster is a fake one:
+// sbatch runs the batch script at once, scontrol reports what the fake recorded.
+TEST(SlurmExecutorResubmission, APreemptedJobIsSubmittedAgainAndResumesFromItsCheckpoint) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("scree-slurm-preempt-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path bin = dir / "bin", work = dir / "work";
+  fs::create_directories(bin);
+  const auto script = [&](const std::string& name, const std::string& text) {
+    std::ofstream(bin / name) << "#!/bin/bash\n" << text;
+    fs::permissions(bin / name, fs::perms::owner_all);
+  };
+  const std::string state = (dir / "state").string();
+  // The first submission is preempted after writing a checkpoint; the second one completes.
+  script("sbatch",
+         "n=$(( $(cat '" + state + ".count' 2>/dev/null || echo 0) + 1 )); echo $n > '" + state + ".count'\n"
+         "for last; do :; done\n"
+         "if [ $n = 1 ]; then FAKE_PREEMPT=1 bash \"$last\" > /dev/null 2>&1; echo PREEMPTED > '" + state + ".'$n\n"
+         "else bash \"$last\" > /dev/null 2>&1; echo COMPLETED > '" + state + ".'$n; fi\n"
+         "echo $n\n");
+  script("scontrol", "s=$(cat '" + state + ".'$4 2>/dev/null) || { echo 'Invalid job id' >&2; exit 1; }\n"
+                     "echo \"JobId=$4 JobState=$s Reason=None ExitCode=0:0 NodeList=node1\"\n");
+  script("sacct", "exit 1\n");
+  script("squeue", "exit 0\n");
+  script("scancel", "exit 0\n");
+  script("fake-sim",
+         "echo \"$*\" >> '" + (dir / "sim-calls").string() + "'\n"
+         "ckpt=''; resumed=false\n"
+         "while [ $# -gt 0 ]; do case \"$1\" in --checkpoint) ckpt=$2;; --resume) resumed=true;; esac; shift; done\n"
+         "[ -n \"$ckpt\" ] && echo state > \"$ckpt\"\n"
+         "[ -n \"$FAKE_PREEMPT\" ] && exit 143\n"
+         "echo \"{\\\"resumed\\\": $resumed}\" > result.json\n");
+  Log log;
+  SlurmExecutorOptions options;
+  options.work_dir = work;
+  options.sim_path = (bin / "fake-sim").string();
+  options.poll_interval_s = 0.05;
+  options.checkpoints = {0.1, 5.0};
+  options.cli.bin_dir = bin.string();
+  SlurmExecutor executor(options, log);
+  std::vector<std::string> ids;
+  ExecutionRequest request{7, R"({"name": "long flume run"})", 1, "", {}};
+  request.on_external_id = [&](const std::string& id) { ids.push_back(id); };
+  StopSignal never;
+  const ExecutionOutcome outcome = executor.run(request, nullptr, never);
+  ASSERT_EQ(outcome.status, ExecutionStatus::succeeded) << outcome.error;
+  EXPECT_EQ(nlohmann::json::parse(outcome.result_json)["resumed"], true) << outcome.result_json;
+  EXPECT_EQ(ids, (std::vector<std::string>{"1", "2"})) << "one new submission after the preemption";
+  std::ifstream calls_in(dir / "sim-calls");
+  std::vector<std::string> calls;
+  for (std::string line; std::getline(calls_in, line);) calls.push_back(line);
+  ASSERT_EQ(calls.size(), 2u);
+  EXPECT_EQ(calls[0].find("--resume"), std::string::npos) << calls[0];
+  EXPECT_NE(calls[1].find("--resume " + (work / "job-7" / "checkpoint.ckpt").string()), std::string::npos) << calls[1];
+  fs::remove_all(dir);
 }
 
 TEST(ProcessRunner, ArgvIsNeverReparsed) {
