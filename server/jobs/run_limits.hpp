@@ -19,6 +19,21 @@ struct RunLimitOptions {
   JobCostModel model;
 };
 
+// ThreadSanitizer and AddressSanitizer reserve terabytes of virtual address space at start-up: a
+// sanitizer build's scree-sim dies at once (SIGSEGV) under any address-space limit. Such a build
+// (deploy/sanitize.sh) runs without that limit; the wall-clock limit stays.
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kAddressSpaceLimitUsable = false;
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer) || __has_feature(address_sanitizer)
+inline constexpr bool kAddressSpaceLimitUsable = false;
+#else
+inline constexpr bool kAddressSpaceLimitUsable = true;
+#endif
+#else
+inline constexpr bool kAddressSpaceLimitUsable = true;
+#endif
+
 struct RunLimits {
   std::uint64_t address_space_bytes = 0;  // 0: none
   double wall_s = 0.0;                    // 0: none

@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "jobs/run_limits.hpp"
 #include "server_harness.hpp"
 #include "support/experiment_doc.hpp"
 #include "util/sha256.hpp"
@@ -114,6 +115,7 @@ TEST(RunLimits, ARunPastItsWallClockLimitFailsAndSaysSo) {
 }
 
 TEST(RunLimits, ARunThatOutgrowsItsMemoryLimitFailsAndSaysSo) {
+  if (!kAddressSpaceLimitUsable) GTEST_SKIP() << "a sanitizer build runs without the address-space limit";
   TempDir dir;
   // The real engine, limited to 100 MiB of address space; a base of 1 mm spheres needs ~300 MiB.
   ServerProcess server{{dir.path() / "memory.db", 1,
