@@ -1,7 +1,7 @@
 // Traces how a flume job comes to rest: the settling phase behind the closed gate, then the flow,
 // printing every check interval the mean kinetic energy per grain, speed quantiles, the fastest
 // grain (where it is, whether it touches anything) and how many grains exceed the at-rest speed.
-//   scree-bench-rest-trace JOB.json [--settle-s S] [--flow-s S] [--every-s S]
+//   scree-bench-rest-trace JOB.json [--settle-s S] [--flow-s S] [--every-s S] [--settle-integrator verlet|spec]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -80,12 +80,17 @@ void watch(Simulation& sim) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s JOB.json [--settle-s S] [--flow-s S] [--every-s S]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s JOB.json [--settle-s S] [--flow-s S] [--every-s S] [--settle-integrator verlet|spec]\n", argv[0]);
     return 2;
   }
   double settle_s = 3.0, flow_s = 0.0, every_s = 0.02, watch_s = -1.0;
+  bool settle_with_spec_integrator = false;
   for (int k = 2; k + 1 < argc; k += 2) {
     const std::string a = argv[k];
+    if (a == "--settle-integrator") {
+      settle_with_spec_integrator = std::string(argv[k + 1]) == "spec";
+      continue;
+    }
     const double val = std::stod(argv[k + 1]);
     if (a == "--settle-s") settle_s = val;
     else if (a == "--flow-s") flow_s = val;
@@ -104,6 +109,9 @@ int main(int argc, char** argv) {
   FlumeScenario sc = build_flume_scenario(spec);
   Simulation& sim = sc.simulation;
   const double rest = spec.run.at_rest.max_speed_m_s;
+  // As scree-sim does: the settling with standard velocity Verlet, the flow with run.integrator
+  // (--settle-integrator spec traces the settling with run.integrator instead).
+  if (!settle_with_spec_integrator) sim.set_integrator(Integrator::standard_verlet);
   std::printf("grains %zu fixed %zu dt %.3e\n", sim.particles().moving_count(), sim.particles().fixed_count(), sim.time_step_s());
   while (sim.time_s() < settle_s - 1e-12) {
     sim.run_until(sim.time_s() + every_s);
@@ -115,6 +123,7 @@ int main(int argc, char** argv) {
   }
   if (flow_s <= 0.0) return 0;
   sim.zero_velocities();
+  sim.set_integrator(integrator_from(spec.run.integrator));
   sim.remove_wall(sc.geometry.gate_wall);
   const double t0 = sim.time_s();
   while (sim.time_s() - t0 < flow_s - 1e-12) {

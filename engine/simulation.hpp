@@ -115,6 +115,9 @@ class Simulation {
   std::uint64_t steps_taken() const { return steps_; }
   std::uint64_t neighbor_rebuilds() const { return rebuilds_; }
   const SimulationSettings& settings() const { return settings_; }
+  // The scheme of the steps from now on (the scenario settles a tank with one and flows with
+  // another; positions, velocities and contact history carry over as they are).
+  void set_integrator(Integrator integrator) { settings_.integrator = integrator; }
   const PairTable& pair_table() const { return pairs_table_; }
 
   const ParticleStore& particles() const { return particles_; }

@@ -131,8 +131,15 @@ class FlumeRun {
   }
 
   // 1. Settle behind the closed gate, until at rest (run.settle_at_rest) or settle_max_time_s.
+  // Settling always integrates with standard velocity Verlet (LIGGGHTS 3.8's fix nve/sphere),
+  // whatever run.integrator says; the flow then uses run.integrator. The synchronised scheme's
+  // predicted velocity v* = v + a dt made the paper's 1 m deep Phi_L 33 % tank with grain-grain
+  // friction 1.0 boil at the default dt = 0.2 T_R: median grain speed 0.03-0.27 m/s for all of
+  // the 3 s cap, never at rest. The same tank with velocity Verlet, or with dt halved, is at rest
+  // (99th percentile speed < 0.01 m/s) after 0.4-0.75 s (docs/physics.md, "Settling").
   void settle() {
     Simulation& sim = scenario_.simulation;
+    sim.set_integrator(Integrator::standard_verlet);
     RestDetector rest(spec_.run.settle_at_rest);
     rest.resume(progress_.still_since_s);
     ChannelSample sample;
@@ -152,6 +159,7 @@ class FlumeRun {
       maybe_checkpoint();
     }
     sim.zero_velocities();
+    sim.set_integrator(integrator_from(spec_.run.integrator));
     progress_.flowing = true;
     progress_.still_since_s.reset();
     progress_.flow_start_s = sim.time_s();

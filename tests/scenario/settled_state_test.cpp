@@ -75,6 +75,19 @@ JobRun run_job(const JobSpec& spec, std::shared_ptr<const SettledState> initial 
   return out;
 }
 
+// The tank settles with standard velocity Verlet whatever run.integrator says (docs/physics.md,
+// "Settling uses standard velocity Verlet"); the flow uses run.integrator.
+TEST(SettledState, TheTankSettlesWithVelocityVerletAndTheFlowWithTheSpecsIntegrator) {
+  JobSpec synchronized = tiny_spec();
+  synchronized.run.integrator = "synchronized_verlet";
+  JobSpec standard = tiny_spec();
+  standard.run.integrator = "velocity_verlet";
+  const JobRun a = run_job(synchronized);
+  const JobRun b = run_job(standard);
+  EXPECT_TRUE(a.at_gate == b.at_gate) << "the settled tanks differ";
+  EXPECT_NE(to_json(a.doc)["runout"], to_json(b.doc)["runout"]) << "the flows should differ";
+}
+
 TEST(SettledState, WrittenAndReadBackIsBitwiseTheSame) {
   const JobRun a = run_job(tiny_spec());
   const SettledState& s = a.at_gate;

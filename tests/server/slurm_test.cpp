@@ -250,7 +250,7 @@ TEST_F(SlurmCluster, JobWhoseIdWasNeverStoredIsAdoptedNotSubmittedAgain) {
   options.sim_path = SCREE_SIM_PATH;
   options.poll_interval_s = 0.3;
   SlurmExecutor executor(options, log);
-  ExecutionRequest request{200, tiny_spec("adopted", {}, 0.3).dump(), 1, "", {}};
+  ExecutionRequest request{200, tiny_spec("adopted", {}, 0.3).dump(), 1, "", {}, {}};
   std::string first;
   StopSignal shutdown;
   request.on_external_id = [&](const std::string& id) {
@@ -329,7 +329,7 @@ TEST_F(SlurmCluster, BatchGoesOutAsOneJobArray) {
   for (int i = 0; i < 3; ++i) {
     auto spec = tiny_spec("array-" + std::to_string(i), {}, 0.2);
     if (i == 2) spec["run"]["time_step_s"] = 1e-3;  // rejected by the engine
-    ExecutionRequest r{100 + i, spec.dump(), 1, "", {}};
+    ExecutionRequest r{100 + i, spec.dump(), 1, "", {}, {}};
     r.on_external_id = [&recorded, i](const std::string& x) { recorded[static_cast<std::size_t>(i)] = x; };
     runs.push_back(r);
   }

@@ -274,7 +274,7 @@ TEST(SlurmExecutorResubmission, APreemptedJobIsSubmittedAgainAndResumesFromItsCh
   options.cli.bin_dir = bin.string();
   SlurmExecutor executor(options, log);
   std::vector<std::string> ids;
-  ExecutionRequest request{7, R"({"name": "long flume run"})", 1, "", {}};
+  ExecutionRequest request{7, R"({"name": "long flume run"})", 1, "", {}, {}};
   request.on_external_id = [&](const std::string& id) { ids.push_back(id); };
   StopSignal never;
   const ExecutionOutcome outcome = executor.run(request, nullptr, never);
