@@ -232,8 +232,12 @@ inline double dot3(double ax, double ay, double az, double bx, double by, double
 }  // namespace
 
 // On x86-64 an AVX2 clone (4 lanes) is chosen at load time where the CPU has it; elsewhere the
-// portable build's own vectors are used.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// portable build's own vectors are used. Not in a ThreadSanitizer or AddressSanitizer build: the
+// clone's resolver runs while the dynamic loader relocates the program, before the sanitizer's
+// runtime is up, and its instrumented code crashed every run of such a scree-sim (SIGSEGV in
+// pair_block_forces [clone .resolver]).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__) && \
+    !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void pair_block_forces(PairBlock& block, const PairKernelOptions& options) {
