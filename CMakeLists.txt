@@ -16,7 +16,17 @@ set(SCREE_MODULES "spec;observables;flume;scenario;cli;report;calibrate;repose" 
 option(SCREE_FUZZ "Build the libFuzzer programs of fuzz/ (clang only; every library instrumented, with ASan and UBSan)" OFF)
 option(SCREE_NATIVE "Tune for the build machine (-march=native); off for portable binaries" OFF)
 
+option(SCREE_WERROR "Treat compiler warnings as errors (CI sets it: deploy/build.sh with SCREE_WERROR=1)" OFF)
+
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12's -Wrestrict reports std::string concatenations inside libstdc++ (char_traits.h memcpy
+# "may overlap") that cannot overlap: a GCC 12 regression (GCC bugs 105329, 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+if(SCREE_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(SCREE_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -27,7 +27,7 @@ struct TempDb {
 
 NewJob job(const std::string& name, double large_kg, double small_kg, std::optional<std::string> key = {}) {
   return {name, "{\"name\":\"" + name + "\"}", "sha-" + name, std::move(key), {"t1"},
-          {{"large", large_kg}, {"small", small_kg}}, ""};
+          {{"large", large_kg}, {"small", small_kg}}, "", {}, std::nullopt};
 }
 
 TEST(Store, MigratesToTheCurrentVersionAndReopens) {
@@ -151,13 +151,13 @@ TEST(CalibrationStore, CacheLookupCancelAndRecovery) {
 
   // Two calibrations share j1 (running); cancelling one leaves j1 to the other.
   const auto experiment = s.write([&](Db& db) {
-    return insert_experiment(db, {0, "e", "lab", "2024-01-01", 1.0, "{}", now});
+    return insert_experiment(db, {0, "e", "lab", "2024-01-01", 1.0, "{}", now, {}});
   });
-  const auto c1 = s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "r1", std::string("k")}, now); });
-  const auto c2 = s.write([&](Db& db) { return insert_calibration(db, {"c2", experiment, "{}", "r2", std::nullopt}, now); });
-  EXPECT_EQ(s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "r1", std::string("k")}, now); }).status,
+  const auto c1 = s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "r1", std::string("k"), {}}, now); });
+  const auto c2 = s.write([&](Db& db) { return insert_calibration(db, {"c2", experiment, "{}", "r2", std::nullopt, {}}, now); });
+  EXPECT_EQ(s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "r1", std::string("k"), {}}, now); }).status,
             InsertStatus::replayed);
-  EXPECT_EQ(s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "other", std::string("k")}, now); }).status,
+  EXPECT_EQ(s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "other", std::string("k"), {}}, now); }).status,
             InsertStatus::key_conflict);
   s.write([&](Db& db) {
     EXPECT_EQ(claim_next_calibration(db, now)->id, c1.id);
@@ -176,7 +176,7 @@ TEST(CalibrationStore, CacheLookupCancelAndRecovery) {
   EXPECT_EQ(cancel2.jobs_to_cancel, std::vector<std::int64_t>{j1.id});  // c1 is being cancelled
 
   // A crash: c1 (cancel pending) ends cancelled, c2 too; a plain running one is queued again.
-  const auto c3 = s.write([&](Db& db) { return insert_calibration(db, {"c3", experiment, "{}", "r3", std::nullopt}, now); });
+  const auto c3 = s.write([&](Db& db) { return insert_calibration(db, {"c3", experiment, "{}", "r3", std::nullopt, {}}, now); });
   s.write([&](Db& db) { claim_next_calibration(db, now); });
   EXPECT_EQ(s.write([&](Db& db) { return requeue_running(db, kCalibrations, now); }), 1);
   EXPECT_EQ(s.read([&](Db& db) { return find_calibration(db, c1.id); })->status, "cancelled");
