@@ -29,6 +29,11 @@ class CellGrid {
   std::span<const std::uint32_t> cell(std::size_t linear_index) const {
     return {sorted_.data() + start_[linear_index], sorted_.data() + start_[linear_index + 1]};
   }
+  // Indices of the points in the consecutive cells first_linear .. last_linear (inclusive), in the
+  // order of visiting those cells one by one: a row of cells along x is one contiguous run.
+  std::span<const std::uint32_t> cell_run(std::size_t first_linear, std::size_t last_linear) const {
+    return {sorted_.data() + start_[first_linear], sorted_.data() + start_[last_linear + 1]};
+  }
   std::span<const std::uint32_t> cell_index_of_point() const { return point_cell_; }
   // Every point's index, cell by cell in linear cell order, in index order within a cell: the
   // order a stable sort by cell index gives.

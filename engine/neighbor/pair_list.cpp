@@ -71,35 +71,55 @@ void build_pair_list(const PairSearchInput& in, const FixedParticleIndex& fixed,
     const int y0 = std::max(c[1] - s, 0), y1 = std::min(c[1] + s, dims[1] - 1);
     const int x0 = std::max(c[0] - s, 0), x1 = std::min(c[0] + s, dims[0] - 1);
     for (int z = z0; z <= z1; ++z)
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x)
-          for (std::uint32_t j : grid.cell(grid.linear(x, y, z)))
-            if (owns(i, j, nm, in.radius_m) && within(in, i, j)) visit(j);
+      for (int y = y0; y <= y1; ++y)  // the row x0 .. x1 is one run of the sorted points
+        for (std::uint32_t j : grid.cell_run(grid.linear(x0, y, z), grid.linear(x1, y, z)))
+          if (owns(i, j, nm, in.radius_m) && within(in, i, j)) visit(j);
     fixed.for_each_near(in.position_m[i], in.radius_m[i] + r_max_fixed + in.skin_m, [&](std::uint32_t k) {
       const std::uint32_t j = static_cast<std::uint32_t>(nm + k);
       if (within(in, i, j)) visit(j);
     });
   };
 
+  // One pass over the candidates: each chunk of owners appends its partners to its own buffer and
+  // counts them per owner; the buffers are then laid end to end in chunk order, so the list is the
+  // one a serial search gives, whatever the schedule. (The search ran twice before, counting and
+  // then filling; in a fast flow a rebuild every ~45 steps made the search about a third of the
+  // run: docs/performance.md, "The neighbour search in one pass".)
+  constexpr std::size_t kOwnersPerChunk = 256;
+  const std::size_t chunks = (nm + kOwnersPerChunk - 1) / kOwnersPerChunk;
+  if (out.chunk_partners.size() < chunks) out.chunk_partners.resize(chunks);
+  // Every buffer has room for twice the largest chunk seen (at least 8 partners per owner): the
+  // spatial sort moves grains between chunks, and a buffer sized to its own last count would
+  // allocate again whenever its part of the flow became denser.
+  for (std::size_t c = 0; c < chunks; ++c)
+    if (out.chunk_partners[c].capacity() < out.chunk_capacity) out.chunk_partners[c].reserve(out.chunk_capacity);
   out.owner_start.assign(nm + 1, 0);
   const bool team = use_team(nm, in.parallel_min_items);
-  parallel_for_dynamic(nm, team, 256, [&](std::size_t i) {
-    std::uint32_t count = 0;
-    for_candidates(i, [&](std::uint32_t) { ++count; });
-    out.owner_start[i + 1] = count;
+  parallel_for_dynamic(chunks, team, 1, [&](std::size_t c) {
+    std::vector<std::uint32_t>& found = out.chunk_partners[c];
+    found.clear();
+    const std::size_t end = std::min(nm, (c + 1) * kOwnersPerChunk);
+    for (std::size_t i = c * kOwnersPerChunk; i < end; ++i) {
+      const std::size_t before = found.size();
+      for_candidates(i, [&](std::uint32_t j) { found.push_back(j); });
+      out.owner_start[i + 1] = static_cast<std::uint32_t>(found.size() - before);
+    }
   });
+  std::size_t largest = 0;
+  for (std::size_t c = 0; c < chunks; ++c) largest = std::max(largest, out.chunk_partners[c].size());
+  if (largest > out.chunk_capacity) out.chunk_capacity = std::max(2 * largest, 8 * kOwnersPerChunk);
   for (std::size_t i = 0; i < nm; ++i) out.owner_start[i + 1] += out.owner_start[i];
   reserve_headroom(out.owner, out.owner_start[nm]);
   reserve_headroom(out.partner, out.owner_start[nm]);
   out.owner.resize(out.owner_start[nm]);
   out.partner.resize(out.owner_start[nm]);
-  parallel_for_dynamic(nm, team, 256, [&](std::size_t i) {
-    std::uint32_t k = out.owner_start[i];
-    for_candidates(i, [&](std::uint32_t j) {
-      out.owner[k] = static_cast<std::uint32_t>(i);
-      out.partner[k] = j;
-      ++k;
-    });
+  parallel_for_dynamic(chunks, team, 1, [&](std::size_t c) {
+    const std::vector<std::uint32_t>& found = out.chunk_partners[c];
+    std::copy(found.begin(), found.end(), out.partner.begin() + out.owner_start[c * kOwnersPerChunk]);
+    const std::size_t end = std::min(nm, (c + 1) * kOwnersPerChunk);
+    for (std::size_t i = c * kOwnersPerChunk; i < end; ++i)
+      std::fill(out.owner.begin() + out.owner_start[i], out.owner.begin() + out.owner_start[i + 1],
+                static_cast<std::uint32_t>(i));
   });
   build_partner_index(nm, out);
 }

@@ -26,6 +26,10 @@ struct PairList {
   // partner shares from contiguous memory (partner_start[j] .. partner_start[j+1]).
   std::vector<std::uint32_t> partner_slot;
   std::vector<std::uint32_t> partner_fill;  // scratch of the build (kept: no allocation per rebuild)
+  // Scratch of the search: the partners found by each chunk of owners, laid end to end afterwards
+  // (kept between builds, so the search allocates nothing once the buffers have grown).
+  std::vector<std::vector<std::uint32_t>> chunk_partners;
+  std::size_t chunk_capacity = 0;  // room kept in every chunk buffer: twice the largest chunk seen
   std::size_t size() const { return owner.size(); }
 };
 

@@ -42,10 +42,11 @@ TEST(Restart, AKilledRunResumesFromItsCheckpointWithTheSameResult) {
   long long id = 0;
   {
     ServerProcess server{{db, 1, often}};
-    // 4 s of flow: long enough that the run cannot end between the progress report seen at
-    // 0.35 s and the kill, however fast the machine (at 1.2 s an idle CI machine finished the
-    // whole run, 0.65 s of wall time, before the kill landed).
-    id = post_json(server.port(), "/v1/jobs", tiny_spec("resumed", {}, kFlowTimeS)).json()["id"].get<long long>();
+    // 4 s of flow, not ended early by the at-rest test: long enough that the run cannot end
+    // between the progress report seen at 0.35 s and the kill, however fast the machine (at
+    // 1.2 s an idle CI machine finished the whole run, 0.65 s of wall time, before the kill
+    // landed; with the at-rest test on, a faster engine ended the 4 s run at rest at 2.7 s).
+    id = post_json(server.port(), "/v1/jobs", tiny_spec_flowing("resumed", kFlowTimeS)).json()["id"].get<long long>();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     for (;;) {
       const nlohmann::json job = http(server.port(), "GET", "/v1/jobs/" + std::to_string(id)).json();
@@ -69,7 +70,7 @@ TEST(Restart, AKilledRunResumesFromItsCheckpointWithTheSameResult) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "resume.db.work" / "checkpoints" / ("job-" + std::to_string(id) + ".ckpt")))
       << "the checkpoint of an ended job is removed";
 
-  const long long again = post_json(server.port(), "/v1/jobs", tiny_spec("uninterrupted", {}, kFlowTimeS)).json()["id"].get<long long>();
+  const long long again = post_json(server.port(), "/v1/jobs", tiny_spec_flowing("uninterrupted", kFlowTimeS)).json()["id"].get<long long>();
   ASSERT_EQ(wait_for_status(server.port(), again, {"succeeded", "failed"}, 240.0)["status"], "succeeded");
   const nlohmann::json whole = http(server.port(), "GET", "/v1/jobs/" + std::to_string(again) + "/result").json();
   EXPECT_TRUE(whole["stats"]["resumed_at_s"].is_null());

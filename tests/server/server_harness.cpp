@@ -87,6 +87,12 @@ nlohmann::json tiny_spec(const std::string& name, const std::vector<std::string>
   return spec;
 }
 
+nlohmann::json tiny_spec_flowing(const std::string& name, double end_time_s) {
+  nlohmann::json spec = tiny_spec(name, {}, end_time_s);
+  spec["run"]["at_rest"]["min_time_s"] = end_time_s;
+  return spec;
+}
+
 std::string sleeping_sim(const TempDir& dir) {
   const auto path = dir.path() / "sleeping-sim";
   std::ofstream(path) << "#!/bin/sh\ntrap '' TERM\nwhile :; do sleep 0.05; done\n";

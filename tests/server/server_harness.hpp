@@ -38,6 +38,10 @@ HttpReply post_json(int port, const std::string& target, const nlohmann::json& b
 nlohmann::json tiny_spec(const std::string& name, const std::vector<std::string>& tags = {}, double end_time_s = 0.3,
                          double large_mass_kg = 1.0);
 
+// tiny_spec that flows for the whole end_time_s: its at-rest test starts only then
+// (run.at_rest.min_time_s), so a fast machine cannot end the run early, e.g. before a test kills it.
+nlohmann::json tiny_spec_flowing(const std::string& name, double end_time_s);
+
 // A stand-in for scree-sim in DIR that runs until it is killed and uses no CPU, and ignores
 // SIGTERM (each stop of a run takes the server's --kill-grace-s): for tests of the server's own
 // behaviour while runs are in progress.

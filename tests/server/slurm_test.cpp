@@ -276,7 +276,7 @@ TEST_F(SlurmCluster, RequeuedJobResumesFromItsCheckpointWithTheSameResult) {
   const auto db = dir.path() / "requeue.db";
   const auto work = dir.path() / "work";
   ServerProcess server{{db, 1, slurm_args(work, {"--checkpoint-every-s", "0.1"})}};
-  const long long id = submit(server.port(), tiny_spec("slurm-requeued", {}, kFlowTimeS));
+  const long long id = submit(server.port(), tiny_spec_flowing("slurm-requeued", kFlowTimeS));
   const fs::path checkpoint = work / ("job-" + std::to_string(id)) / "checkpoint.ckpt";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   for (;;) {
@@ -307,7 +307,7 @@ TEST_F(SlurmCluster, RequeuedJobResumesFromItsCheckpointWithTheSameResult) {
   EXPECT_FALSE(fs::exists(checkpoint.parent_path())) << "a finished job's directory stays";
 
   ServerProcess local{{dir.path() / "local.db", 1}};
-  const long long whole_id = submit(local.port(), tiny_spec("slurm-requeued", {}, kFlowTimeS));
+  const long long whole_id = submit(local.port(), tiny_spec_flowing("slurm-requeued", kFlowTimeS));
   ASSERT_EQ(wait_for_status(local.port(), whole_id, {"succeeded", "failed"}, 240)["status"], "succeeded");
   const nlohmann::json whole = http(local.port(), "GET", "/v1/jobs/" + std::to_string(whole_id) + "/result").json();
   EXPECT_TRUE(whole["stats"]["resumed_at_s"].is_null());
