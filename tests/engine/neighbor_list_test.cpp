@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <set>
 
+#include <omp.h>
+
 #include "core/rng.hpp"
 #include "engine/test_scene.hpp"
+#include "contact/contact_history.hpp"
 #include "neighbor/pair_list.hpp"
 
 namespace scree {
@@ -76,6 +79,62 @@ TEST(PairList, MatchesBruteForceSizeRatioSix) {
 
 TEST(PairList, MatchesBruteForceWithOnlyFixedNeighbours) {
   expect_same_as_brute_force(random_config(4, 5, 2000, 0.3, 0.005, 0.005), 0.001);
+}
+
+// The search fills one buffer per chunk of 256 owners, on the team, and lays them end to end:
+// the list (its order too) must be the one-thread list, and a list rebuilt into used buffers the
+// same as a fresh one.
+TEST(PairList, OrderIsTheSameOnOneAndTwoThreadsAndWithReusedBuffers) {
+  const Config c = random_config(7, 3000, 800, 0.3, 0.004, 0.012);  // 12 chunks of owners
+  PairSearchInput in{c.position, c.radius, c.moving, 0.002, 1};
+  FixedParticleIndex fixed;
+  index_fixed_particles(in, fixed);
+  CellGrid grid;
+  const int threads_before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  PairList one;
+  build_pair_list(in, fixed, grid, one);
+  omp_set_num_threads(2);
+  PairList two;
+  build_pair_list(in, fixed, grid, two);
+  const Config other = random_config(8, 3000, 800, 0.3, 0.004, 0.012);
+  PairSearchInput other_in{other.position, other.radius, other.moving, 0.002, 1};
+  build_pair_list(other_in, fixed, grid, two);  // fill the buffers with another configuration
+  build_pair_list(in, fixed, grid, two);
+  omp_set_num_threads(threads_before);
+  ASSERT_GT(one.size(), 3000u);
+  EXPECT_EQ(one.owner, two.owner);
+  EXPECT_EQ(one.partner, two.partner);
+  EXPECT_EQ(one.owner_start, two.owner_start);
+  EXPECT_EQ(one.partner_pairs, two.partner_pairs);
+  PairList brute;
+  build_pair_list_brute_force(in, brute);
+  EXPECT_EQ(as_set(one), as_set(brute));
+}
+
+// Lookups by the index of first ids (dense ids) and by binary search (sparse ids) find the same
+// histories, and nothing for contacts that were not stored.
+TEST(HistorySnapshot, DenseAndSparseIdsFindTheSameHistories) {
+  for (const std::uint64_t stride : {std::uint64_t{1}, std::uint64_t{1} << 40}) {
+    HistorySnapshot snap;
+    snap.clear();
+    for (std::uint64_t a = 0; a < 200; ++a)
+      for (std::uint64_t b = a + 1; b < a + 4; ++b) {
+        ContactHistory h;
+        h.shear_m = Vec3(static_cast<double>(a), static_cast<double>(b), 1.0);
+        snap.add(particle_pair_key(b * stride, a * stride), h);  // added unordered
+      }
+    snap.finish();
+    for (std::uint64_t a = 0; a < 200; ++a) {
+      for (std::uint64_t b = a + 1; b < a + 4; ++b) {
+        const ContactHistory* h = snap.lookup(particle_pair_key(a * stride, b * stride));
+        ASSERT_NE(h, nullptr) << "stride " << stride << " a " << a << " b " << b;
+        EXPECT_EQ(h->shear_m, Vec3(static_cast<double>(a), static_cast<double>(b), 1.0));
+      }
+      EXPECT_EQ(snap.lookup(particle_pair_key(a * stride, (a + 5) * stride)), nullptr);
+    }
+    EXPECT_EQ(snap.lookup(particle_pair_key(1000 * stride, 1001 * stride)), nullptr);
+  }
 }
 
 TEST(PairList, RunKeepsEveryTouchingPairListedAcrossRebuilds) {
