@@ -38,7 +38,8 @@ def liggghts(log_path, process_wall_s):
     if not loop:
         sys.exit("%s: no 'Loop time' line (LIGGGHTS failed?)" % log_path)
     loop_s, procs, steps, atoms = float(loop.group(1)), int(loop.group(2)), int(loop.group(3)), int(loop.group(4))
-    # Thermo table of the run: Step Atoms v_moving KinEng c_rke
+    # Thermo table of the run: Step Atoms v_moving KinEng c_rke [c_vmax] (the whole-run decks
+    # add the fastest grain's speed for their at-rest rule)
     rows = []
     headers = list(re.finditer(r"^\s*Step\s+Atoms.*$", text[:loop.start()], re.M))
     if not headers:
@@ -46,7 +47,7 @@ def liggghts(log_path, process_wall_s):
     block = text[headers[-1].end():loop.start()].splitlines()
     for line in block:
         v = line.split()
-        if len(v) != 5:
+        if len(v) not in (5, 6):
             continue
         try:
             rows.append((int(v[0]), int(v[1]), int(float(v[2])), float(v[3]), float(v[4])))
