@@ -14,34 +14,151 @@
 
 namespace scree {
 
+namespace {
+
+// The arrays the pair loop reads and writes, as plain pointers: the stores to forces and
+// histories would otherwise make the compiler reload every vector's data pointer in the loops.
+struct PairLoopArrays {
+  std::size_t moving = 0;
+  const Vec3* x = nullptr;        // positions (m)
+  const double* r = nullptr;      // radii (m)
+  const double* m = nullptr;      // masses (kg)
+  const std::uint16_t* mat = nullptr;
+  const Vec3* ve = nullptr;       // velocities the forces see (m/s)
+  const Vec3* we = nullptr;       // angular velocities the forces see (rad/s)
+  const std::uint32_t* owner = nullptr;
+  const std::uint32_t* partner = nullptr;
+  const std::uint32_t* partner_slot = nullptr;
+  std::uint8_t* touching = nullptr;
+  std::uint8_t* partner_touching = nullptr;
+  ContactHistory* history = nullptr;
+  Vec3* owner_force = nullptr;     // N
+  Vec3* owner_torque = nullptr;    // N m
+  Vec3* partner_force = nullptr;   // N
+  Vec3* partner_torque = nullptr;  // N m
+  const PairTable* table = nullptr;
+};
+
+// Filter: the next touching pairs of [next, end), up to one block; their offsets into `block`,
+// their pair indices into `pair_of`. Every listed pair's touching flag is written, but the count
+// only advances for a touching one: no branch on a flag that follows no pattern. The one branch
+// is taken only when a contact has just opened (rare, so predicted): its history is cleared and
+// the gather skips its partner slot by its flag, so its force slots need no writing.
+inline std::size_t next_touching_block(const PairLoopArrays& a, std::size_t& next, std::size_t end,
+                                       PairBlock& block, std::uint32_t* pair_of) {
+  std::size_t count = 0;
+  for (; next < end && count < kPairBlock; ++next) {
+    const std::uint32_t i = a.owner[next], j = a.partner[next];
+    const Vec3 d = a.x[i] - a.x[j];
+    const double r_sum = a.r[i] + a.r[j];
+    const double dist2 = d.squaredNorm();
+    const std::uint8_t touch = dist2 < r_sum * r_sum;
+    const std::uint8_t was_touching = a.touching[next];
+    a.touching[next] = touch;
+    if (was_touching > touch) {
+      if (j < a.moving) a.partner_touching[a.partner_slot[next]] = 0;
+      a.history[next] = ContactHistory{};
+    }
+    pair_of[count] = static_cast<std::uint32_t>(next);
+    block.dx[count] = d.x();
+    block.dy[count] = d.y();
+    block.dz[count] = d.z();
+    block.dist2[count] = dist2;
+    count += touch;
+  }
+  block.count = count;
+  return count;
+}
+
+// Gather: the block's per-pair inputs (sizes, masses, velocities, coefficients, history) in
+// structure-of-arrays form for the vectorised kernel.
+inline void gather_block_inputs(const PairLoopArrays& a, const std::uint32_t* pair_of, PairBlock& block) {
+  for (std::size_t s = 0; s < block.count; ++s) {
+    const std::uint32_t k = pair_of[s], i = a.owner[k], j = a.partner[k];
+    const bool fixed = j >= a.moving;
+    block.radius_i_m[s] = a.r[i];
+    block.radius_j_m[s] = a.r[j];
+    block.mass_i_kg[s] = a.m[i];
+    block.mass_j_kg[s] = fixed ? 0.0 : a.m[j];
+    const Vec3 dv = a.ve[i] - a.ve[j];
+    block.dvx[s] = dv.x();
+    block.dvy[s] = dv.y();
+    block.dvz[s] = dv.z();
+    block.wix[s] = a.we[i].x();
+    block.wiy[s] = a.we[i].y();
+    block.wiz[s] = a.we[i].z();
+    block.wjx[s] = a.we[j].x();
+    block.wjy[s] = a.we[j].y();
+    block.wjz[s] = a.we[j].z();
+    const PairCoefficients& c = (*a.table)(a.mat[i], a.mat[j]);
+    block.youngs_pa[s] = c.effective_youngs_pa;
+    block.shear_pa[s] = c.effective_shear_pa;
+    block.friction[s] = c.friction;
+    block.rolling_friction[s] = c.rolling_friction;
+    block.damping_factor[s] = c.damping_factor;
+    block.tangential_damping_ratio[s] = c.tangential_damping_ratio;
+    block.cohesion_j_m3[s] = c.cohesion_energy_density_j_m3;
+    const ContactHistory& h = a.history[k];
+    block.sx[s] = h.shear_m.x();
+    block.sy[s] = h.shear_m.y();
+    block.sz[s] = h.shear_m.z();
+    block.mx[s] = h.rolling_torque_n_m.x();
+    block.my[s] = h.rolling_torque_n_m.y();
+    block.mz[s] = h.rolling_torque_n_m.z();
+  }
+}
+
+// Scatter: the owner's share added to its sum (in pair order), the partner's share written to
+// its own contiguous slot (see PairList::partner_slot), the updated history stored.
+inline void scatter_block_results(const PairLoopArrays& a, const std::uint32_t* pair_of, const PairBlock& block) {
+  for (std::size_t s = 0; s < block.count; ++s) {
+    const std::uint32_t k = pair_of[s], i = a.owner[k], j = a.partner[k];
+    const Vec3 force(block.fx[s], block.fy[s], block.fz[s]);
+    a.owner_force[i] += force;
+    a.owner_torque[i] += Vec3(block.tix[s], block.tiy[s], block.tiz[s]);
+    if (j < a.moving) {
+      const std::uint32_t q = a.partner_slot[k];
+      a.partner_touching[q] = 1;
+      a.partner_force[q] = force;
+      a.partner_torque[q] = Vec3(block.tjx[s], block.tjy[s], block.tjz[s]);
+    }
+    ContactHistory& h = a.history[k];
+    h.shear_m = Vec3(block.sx[s], block.sy[s], block.sz[s]);
+    h.rolling_torque_n_m = Vec3(block.mx[s], block.my[s], block.mz[s]);
+  }
+}
+
+}  // namespace
+
 // Particle pairs: the listed pairs are filtered (branch-free) into blocks of touching contacts,
 // each block's inputs are gathered into structure-of-arrays form, the vectorised contact law runs
 // over the block (contact/pair_block_kernel.hpp: the same arithmetic as the per-contact reference
 // functions); the owner's share is added to the owner's sum, the partner's written to its slot.
-void Simulation::pair_forces(double history_dt) {
-  const std::size_t np = pairs_.size();
+void Simulation::pair_forces(double history_dt, std::size_t first_owner, std::size_t end_owner) {
   const std::size_t nm = particles_.moving_count();
-  const Vec3* x = particles_.position_m().data();
-  const double* r = particles_.radius_m().data();
-  const double* m = particles_.mass_kg().data();
-  const std::uint16_t* mat = particles_.material().data();
-  const Vec3* ve = eval_velocity_m_s_.data();
-  const Vec3* we = eval_angular_velocity_rad_s_.data();
-  const std::uint32_t* owner = pairs_.owner.data();
-  const std::uint32_t* partner = pairs_.partner.data();
-  const std::uint32_t* partner_slot = pairs_.partner_slot.data();
-  std::uint8_t* touching = pair_touching_.data();
-  std::uint8_t* partner_touching = partner_touching_.data();
-  ContactHistory* history = pair_history_.data();
+  PairLoopArrays a;
+  a.moving = nm;
+  a.x = particles_.position_m().data();
+  a.r = particles_.radius_m().data();
+  a.m = particles_.mass_kg().data();
+  a.mat = particles_.material().data();
+  a.ve = eval_velocity_m_s_.data();
+  a.we = eval_angular_velocity_rad_s_.data();
+  a.owner = pairs_.owner.data();
+  a.partner = pairs_.partner.data();
+  a.partner_slot = pairs_.partner_slot.data();
+  a.touching = pair_touching_.data();
+  a.partner_touching = partner_touching_.data();
+  a.history = pair_history_.data();
+  a.owner_force = owner_force_sum_n_.data();
+  a.owner_torque = owner_torque_sum_n_m_.data();
+  a.partner_force = partner_force_n_.data();
+  a.partner_torque = partner_torque_n_m_.data();
+  a.table = &pairs_table_;
   const std::uint32_t* owner_start = pairs_.owner_start.data();
-  Vec3* owner_force = owner_force_sum_n_.data();
-  Vec3* owner_torque = owner_torque_sum_n_m_.data();
   const Vec3 g = settings_.gravity_m_s2;
   const AirDrag& drag = settings_.air_drag;
   const bool drag_on = drag.enabled();
-  Vec3* partner_force = partner_force_n_.data();
-  Vec3* partner_torque = partner_torque_n_m_.data();
-  const PairTable& table = pairs_table_;
   PairKernelOptions options;
   options.history_dt_s = history_dt;
   options.allow_pull = allows_pull(settings_.damping_model);
@@ -49,115 +166,28 @@ void Simulation::pair_forces(double history_dt) {
   options.frame = settings_.history_frame;
   options.rolling = settings_.rolling_model;
 
-  // Each thread takes the pairs of one contiguous range of owners: every pair's result depends
-  // only on its own inputs, and each owner's sum is taken by one thread in pair order, starting
-  // from gravity (and drag) as the gather did before, so no result depends on the split.
-  // The owner ranges hold equal shares of the listed pairs, not of the owners: grains in the dense
-  // tank own many pairs, grains in flight few (an even split by owners left one thread waiting).
-  auto owner_at_pair_share = [&](std::size_t share, std::size_t shares) -> std::size_t {
-    if (share == 0) return 0;
-    if (share == shares) return nm;
-    const std::size_t pair = np * share / shares;
-    return static_cast<std::size_t>(std::lower_bound(owner_start, owner_start + nm, pair) - owner_start);
-  };
-  parallel_region(use_team(np, 2 * settings_.parallel_min_items), [&](std::size_t thread, std::size_t threads) {
-    const std::size_t first_owner = owner_at_pair_share(thread, threads);
-    const std::size_t end_owner = owner_at_pair_share(thread + 1, threads);
-    for (std::size_t i = first_owner; i < end_owner; ++i) {
-      Vec3 force = m[i] * g;
-      // Drag with the same predicted velocity as the dashpots (see simulation.hpp).
-      if (drag_on) force += drag.force_n(r[i], ve[i]);
-      owner_force[i] = force;
-      owner_torque[i] = Vec3::Zero();
-    }
-    const std::size_t hi = owner_start[end_owner];
-    std::size_t next = owner_start[first_owner];
-    PairBlock block;
-    std::uint32_t pair_of[kPairBlock];
-    while (next < hi) {
-      // Filter: the next touching pairs, up to one block. Every listed pair is written, but the
-      // count only advances for a touching one: no branch on a flag that follows no pattern.
-      std::size_t count = 0;
-      for (; next < hi && count < kPairBlock; ++next) {
-        const std::uint32_t i = owner[next], j = partner[next];
-        const Vec3 d = x[i] - x[j];
-        const double r_sum = r[i] + r[j];
-        const double dist2 = d.squaredNorm();
-        const std::uint8_t touch = dist2 < r_sum * r_sum;
-        const std::uint8_t was_touching = touching[next];
-        touching[next] = touch;
-        // The one branch here is taken only when a contact has just opened (rare, so predicted).
-        if (was_touching > touch) {
-          // The gather skips it by its flag, so its force slots need no writing.
-          if (j < nm) partner_touching[partner_slot[next]] = 0;
-          history[next] = ContactHistory{};
-        }
-        pair_of[count] = static_cast<std::uint32_t>(next);
-        block.dx[count] = d.x();
-        block.dy[count] = d.y();
-        block.dz[count] = d.z();
-        block.dist2[count] = dist2;
-        count += touch;
-      }
-      if (count == 0) continue;
-      for (std::size_t s = 0; s < count; ++s) {  // gather the block's inputs
-        const std::uint32_t k = pair_of[s], i = owner[k], j = partner[k];
-        const bool fixed = j >= nm;
-        block.radius_i_m[s] = r[i];
-        block.radius_j_m[s] = r[j];
-        block.mass_i_kg[s] = m[i];
-        block.mass_j_kg[s] = fixed ? 0.0 : m[j];
-        const Vec3 dv = ve[i] - ve[j];
-        block.dvx[s] = dv.x();
-        block.dvy[s] = dv.y();
-        block.dvz[s] = dv.z();
-        block.wix[s] = we[i].x();
-        block.wiy[s] = we[i].y();
-        block.wiz[s] = we[i].z();
-        block.wjx[s] = we[j].x();
-        block.wjy[s] = we[j].y();
-        block.wjz[s] = we[j].z();
-        const PairCoefficients& c = table(mat[i], mat[j]);
-        block.youngs_pa[s] = c.effective_youngs_pa;
-        block.shear_pa[s] = c.effective_shear_pa;
-        block.friction[s] = c.friction;
-        block.rolling_friction[s] = c.rolling_friction;
-        block.damping_factor[s] = c.damping_factor;
-        block.tangential_damping_ratio[s] = c.tangential_damping_ratio;
-        block.cohesion_j_m3[s] = c.cohesion_energy_density_j_m3;
-        const ContactHistory& h = history[k];
-        block.sx[s] = h.shear_m.x();
-        block.sy[s] = h.shear_m.y();
-        block.sz[s] = h.shear_m.z();
-        block.mx[s] = h.rolling_torque_n_m.x();
-        block.my[s] = h.rolling_torque_n_m.y();
-        block.mz[s] = h.rolling_torque_n_m.z();
-      }
-      block.count = count;
-      pair_block_forces(block, options);
-      for (std::size_t s = 0; s < count; ++s) {  // scatter the two shares and the history
-        const std::uint32_t k = pair_of[s], i = owner[k], j = partner[k];
-        const Vec3 force(block.fx[s], block.fy[s], block.fz[s]);
-        owner_force[i] += force;
-        owner_torque[i] += Vec3(block.tix[s], block.tiy[s], block.tiz[s]);
-        if (j < nm) {
-          // The partner's share goes to its own contiguous slot (see PairList::partner_slot).
-          const std::uint32_t q = partner_slot[k];
-          partner_touching[q] = 1;
-          partner_force[q] = force;
-          partner_torque[q] = Vec3(block.tjx[s], block.tjy[s], block.tjz[s]);
-        }
-        ContactHistory& h = history[k];
-        h.shear_m = Vec3(block.sx[s], block.sy[s], block.sz[s]);
-        h.rolling_torque_n_m = Vec3(block.mx[s], block.my[s], block.mz[s]);
-      }
-    }
-  });
+  // Gravity (and drag) start each owner's sum; its pairs are added in pair order.
+  for (std::size_t i = first_owner; i < end_owner; ++i) {
+    Vec3 force = a.m[i] * g;
+    // Drag with the same predicted velocity as the dashpots (see simulation.hpp).
+    if (drag_on) force += drag.force_n(a.r[i], a.ve[i]);
+    a.owner_force[i] = force;
+    a.owner_torque[i] = Vec3::Zero();
+  }
+  const std::size_t end = owner_start[end_owner];
+  std::size_t next = owner_start[first_owner];
+  PairBlock block;
+  std::uint32_t pair_of[kPairBlock];
+  while (next < end) {
+    if (next_touching_block(a, next, end, block, pair_of) == 0) continue;
+    gather_block_inputs(a, pair_of, block);
+    pair_block_forces(block, options);
+    scatter_block_results(a, pair_of, block);
+  }
 }
 
 template <class Rolling>
-void Simulation::wall_forces(double history_dt) {
-  const std::size_t nw = wall_contact_particle_.size();
+void Simulation::wall_forces(double history_dt, std::size_t first_particle, std::size_t end_particle) {
   const auto x = particles_.position_m();
   const auto r = particles_.radius_m();
   const auto m = particles_.mass_kg();
@@ -166,7 +196,7 @@ void Simulation::wall_forces(double history_dt) {
   const Vec3* ve = eval_velocity_m_s_.data();
   const Vec3* we = eval_angular_velocity_rad_s_.data();
 
-  parallel_for_static(nw, use_team(nw, settings_.parallel_min_items), [&](std::size_t k) {
+  auto wall_contact = [&](std::size_t k) {
     const std::uint32_t i = wall_contact_particle_[k];
     const std::uint32_t w = wall_contact_wall_[k];
     wall_force_n_[k].setZero();
@@ -205,11 +235,11 @@ void Simulation::wall_forces(double history_dt) {
       force_normal_n -= sjkr_cohesion_force_n(c.cohesion_energy_density_j_m3, plane_intersection_area_m2(dist, r[i]));
     wall_force_n_[k] = force_normal_n * n + ft;
     wall_torque_n_m_[k] = -arm * n.cross(ft) + roll;
-  });
+  };
+  for (std::uint32_t k = wall_contact_start_[first_particle]; k < wall_contact_start_[end_particle]; ++k) wall_contact(k);
 }
 
-void Simulation::gather_forces(double half_kick_dt_s) {
-  const std::size_t nm = particles_.moving_count();
+void Simulation::gather_forces(double half_kick_dt_s, std::size_t first_particle, std::size_t end_particle) {
   auto f = particles_.force_n();
   auto t = particles_.torque_n_m();
   const bool kick = half_kick_dt_s > 0.0;
@@ -225,7 +255,7 @@ void Simulation::gather_forces(double half_kick_dt_s) {
   const std::uint8_t* partner_touching = partner_touching_.data();
   const Vec3* partner_force = partner_force_n_.data();
   const Vec3* partner_torque = partner_torque_n_m_.data();
-  parallel_for_static(nm, use_team(nm, settings_.parallel_min_items), [&](std::size_t i) {
+  for (std::size_t i = first_particle; i < end_particle; ++i) {
     // Gravity, drag and the owner's shares, summed by pair_forces.
     Vec3 force = owner_force[i];
     Vec3 torque = owner_torque[i];
@@ -249,26 +279,66 @@ void Simulation::gather_forces(double half_kick_dt_s) {
       v[i] += (half_kick_dt_s * inv_m[i]) * force;
       w[i] += (half_kick_dt_s * inv_i[i]) * torque;
     }
+  }
+}
+
+bool Simulation::step_uses_team() const {
+  return use_team(pairs_.size() + particles_.moving_count(), 2 * settings_.parallel_min_items);
+}
+
+std::size_t Simulation::thread_first_particle(std::size_t thread, std::size_t threads) const {
+  const std::size_t nm = particles_.moving_count();
+  if (thread == 0) return 0;
+  if (thread >= threads) return nm;
+  // Cost of particles [0, i): the pairs they own plus kParticleCost per particle (its drift,
+  // gather and wall contacts weigh about as much as two listed pairs). Equal shares of pairs, not
+  // of particles: grains in the dense tank own many pairs, grains in flight few. The balance moves
+  // only time, never a result.
+  constexpr std::size_t kParticleCost = 2;
+  const std::uint32_t* owner_start = pairs_.owner_start.data();
+  const std::size_t target = (pairs_.size() + kParticleCost * nm) * thread / threads;
+  std::size_t lo = 0, hi = nm;  // the first i whose cost reaches the target
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (owner_start[mid] + kParticleCost * mid < target)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
+template <class Rolling>
+void Simulation::forces_of_all_contacts(double history_dt, double half_kick_dt_s) {
+  // One parallel region: each thread computes the pairs its particles own and their wall
+  // contacts, waits for the team (the gather reads partner shares written by other threads), and
+  // gathers its particles' forces. Every result depends only on its own inputs and each sum is
+  // taken in a fixed order, so no result depends on the split or the number of threads.
+  parallel_region(step_uses_team(), [&](std::size_t thread, std::size_t threads) {
+    const std::size_t first = thread_first_particle(thread, threads);
+    const std::size_t end = thread_first_particle(thread + 1, threads);
+    pair_forces(history_dt, first, end);
+    wall_forces<Rolling>(history_dt, first, end);
+#pragma omp barrier
+    gather_forces(half_kick_dt_s, first, end);
   });
 }
 
 void Simulation::compute_forces(double history_dt, double half_kick_dt_s) {
-  pair_forces(history_dt);
   switch (settings_.rolling_model) {
     case RollingModel::none:
-      wall_forces<RollingNone>(history_dt);
+      forces_of_all_contacts<RollingNone>(history_dt, half_kick_dt_s);
       break;
     case RollingModel::cdt:
-      wall_forces<RollingCdt>(history_dt);
+      forces_of_all_contacts<RollingCdt>(history_dt, half_kick_dt_s);
       break;
     case RollingModel::epsd:
-      wall_forces<RollingEpsd>(history_dt);
+      forces_of_all_contacts<RollingEpsd>(history_dt, half_kick_dt_s);
       break;
     case RollingModel::epsd2:
-      wall_forces<RollingEpsd2>(history_dt);
+      forces_of_all_contacts<RollingEpsd2>(history_dt, half_kick_dt_s);
       break;
   }
-  gather_forces(half_kick_dt_s);
 }
 
 double Simulation::contact_elastic_energy_j() const {

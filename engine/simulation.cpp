@@ -1,6 +1,7 @@
 #include "simulation.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include <numeric>
@@ -108,7 +109,6 @@ void Simulation::run_until(double t_s) {
 }
 
 void Simulation::step() {
-  const std::size_t nm = particles_.moving_count();
   const double dt = dt_s_;
   const double half = 0.5 * dt;
   auto x = particles_.position_m();
@@ -122,7 +122,7 @@ void Simulation::step() {
   // The drift also checks the Verlet-list displacement (one parallel loop, one barrier, instead
   // of a second pass over the positions).
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-  const bool rebuild = parallel_any_static(nm, use_team(nm, settings_.parallel_min_items), [&](std::size_t i) {
+  auto drift = [&](std::size_t i) {
     const Vec3 dv = (half * inv_m[i]) * f[i];
     const Vec3 dw = (half * inv_i[i]) * t[i];
     v[i] += dv;
@@ -131,6 +131,14 @@ void Simulation::step() {
     eval_velocity_m_s_[i] = synchronized ? Vec3(v[i] + dv) : v[i];
     eval_angular_velocity_rad_s_[i] = synchronized ? Vec3(w[i] + dw) : w[i];
     return (x[i] - position_at_build_m_[i]).squaredNorm() > limit2;
+  };
+  std::atomic<bool> rebuild{false};
+  parallel_region(step_uses_team(), [&](std::size_t thread, std::size_t threads) {
+    bool any = false;
+    const std::size_t end = thread_first_particle(thread + 1, threads);
+    for (std::size_t i = thread_first_particle(thread, threads); i < end; ++i)
+      if (drift(i)) any = true;
+    if (any) rebuild.store(true, std::memory_order_relaxed);
   });
   time_s_ += dt;
   ++steps_;
@@ -138,7 +146,7 @@ void Simulation::step() {
     if (wall_active_[k] && time_s_ >= walls_[k].removal_time_s) remove_wall(k);
   const bool walls_rebuild = walls_moving_ && move_walls(dt);
 
-  if (rebuild || walls_rebuild) rebuild_neighbors();
+  if (rebuild.load(std::memory_order_relaxed) || walls_rebuild) rebuild_neighbors();
   compute_forces(dt, half);
 }
 

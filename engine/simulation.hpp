@@ -162,10 +162,20 @@ class Simulation {
   void collect_wall_histories(HistorySnapshot& snap) const;
   // Forces at the current positions; with half_kick_dt_s > 0 also the closing half kick of a step.
   void compute_forces(double history_dt_s, double half_kick_dt_s = 0.0);
-  void pair_forces(double history_dt_s);  // particle pairs (vectorised kernel, all models)
+  // The three stages of the forces, each over the moving particles [first, end): the pairs they
+  // own (vectorised kernel, all models), their wall contacts, and the gather of their sums.
   template <class Rolling>
-  void wall_forces(double history_dt_s);
-  void gather_forces(double half_kick_dt_s);
+  void forces_of_all_contacts(double history_dt_s, double half_kick_dt_s);
+  void pair_forces(double history_dt_s, std::size_t first_owner, std::size_t end_owner);
+  template <class Rolling>
+  void wall_forces(double history_dt_s, std::size_t first_particle, std::size_t end_particle);
+  void gather_forces(double half_kick_dt_s, std::size_t first_particle, std::size_t end_particle);
+  // Every per-step loop over the moving particles (the drift and the three stages of the forces)
+  // splits them the same way: thread t of `threads` takes the contiguous particles
+  // [thread_first_particle(t), thread_first_particle(t + 1)), balanced on the listed pairs they
+  // own plus a per-particle share.
+  std::size_t thread_first_particle(std::size_t thread, std::size_t threads) const;
+  bool step_uses_team() const;  // whether the per-step loops run on the team (all or none)
   void refresh();  // rebuild and recompute forces at the current state, no history increment
   void spatial_sort();
   void collect_pair_histories(HistorySnapshot& snap) const;  // touching pairs' histories, by ids
