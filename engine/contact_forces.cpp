@@ -314,12 +314,19 @@ void Simulation::forces_of_all_contacts(double history_dt, double half_kick_dt_s
   // contacts, waits for the team (the gather reads partner shares written by other threads), and
   // gathers its particles' forces. Every result depends only on its own inputs and each sum is
   // taken in a fixed order, so no result depends on the split or the number of threads.
-  parallel_region(step_uses_team(), [&](std::size_t thread, std::size_t threads) {
+  // The barrier only on the team's own region: called directly (no team), the stages run one
+  // after the other on the calling thread, which may itself be one of an outer team running
+  // several simulations at once (calibrate/simulator.cpp); an orphaned barrier there would bind
+  // to that outer team.
+  const bool team = step_uses_team();
+  parallel_region(team, [&](std::size_t thread, std::size_t threads) {
     const std::size_t first = thread_first_particle(thread, threads);
     const std::size_t end = thread_first_particle(thread + 1, threads);
     pair_forces(history_dt, first, end);
     wall_forces<Rolling>(history_dt, first, end);
+    if (team) {
 #pragma omp barrier
+    }
     gather_forces(half_kick_dt_s, first, end);
   });
 }

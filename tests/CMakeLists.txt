@@ -13,7 +13,8 @@ add_executable(scree_engine_tests
 )
 target_link_libraries(scree_engine_tests PRIVATE scree_engine GTest::gtest_main)
 target_include_directories(scree_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-gtest_discover_tests(scree_engine_tests DISCOVERY_TIMEOUT 60)
+# A hang (e.g. a barrier met by the wrong team) fails the test instead of stalling the suite.
+gtest_discover_tests(scree_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Its own program: it replaces the global operator new with a counting one.
 add_executable(scree_no_allocation_tests engine/no_allocation_test.cpp)

@@ -96,7 +96,7 @@ TEST(History, ContactOpeningClearsHistory) {
   EXPECT_EQ(sim.contact_elastic_energy_j(), 0.0);
 }
 
-Simulation make_pile(int threads) {
+Simulation make_pile(int threads, std::size_t parallel_min_items = 1) {
   omp_set_num_threads(threads);
   Rng rng(5);
   ParticleStore store;
@@ -110,7 +110,7 @@ Simulation make_pile(int threads) {
                                Vec3(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 0)));
   SimulationSettings s;
   s.rolling_model = RollingModel::epsd2;
-  s.parallel_min_items = 1;  // exercise the parallel loops even for this small pile
+  s.parallel_min_items = parallel_min_items;  // 1: exercise the parallel loops even for this small pile
   return Simulation(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.5, 0.2, 0.3}),
                     std::move(store), closed_box(0.1));
 }
@@ -133,6 +133,31 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
   }
   EXPECT_EQ(one.diagnostics().kinetic_energy_total_j(), two.diagnostics().kinetic_energy_total_j());
   EXPECT_GT(one.diagnostics().contacts_moving_moving, 200u);
+}
+
+// A calibration runs several simulations at once, each on one thread of an outer team
+// (calibrate/simulator.cpp). Each must give its one-thread result and none may synchronise with
+// the outer team (the force stages' barrier belongs to their own region only): here one pile
+// takes the team path (a nested, inactive region) and one the direct path, for different numbers
+// of steps.
+TEST(Determinism, SimulationsRunByAnOuterTeamGiveTheirOneThreadResults) {
+  const std::size_t steps[2] = {3000, 4500};
+  const std::size_t min_items[2] = {1, std::size_t{1} << 40};
+  std::vector<Simulation> alone, together;
+  for (int k = 0; k < 2; ++k) {
+    alone.push_back(make_pile(1, min_items[k]));
+    alone.back().run_steps(steps[k]);
+  }
+  for (int k = 0; k < 2; ++k) together.push_back(make_pile(2, min_items[k]));
+#pragma omp parallel for num_threads(2) schedule(static, 1)
+  for (int k = 0; k < 2; ++k) together[static_cast<std::size_t>(k)].run_steps(steps[k]);
+  for (int k = 0; k < 2; ++k) {
+    const auto xa = alone[k].particles().position_m(), xt = together[k].particles().position_m();
+    ASSERT_EQ(xa.size(), xt.size());
+    for (std::size_t i = 0; i < xa.size(); ++i)
+      for (int d = 0; d < 3; ++d) ASSERT_EQ(xa[i][d], xt[i][d]) << "simulation " << k << ", particle " << i;
+  }
+  omp_set_num_threads(2);
 }
 
 std::string first_pointer(const std::function<void()>& f) {
