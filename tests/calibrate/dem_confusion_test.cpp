@@ -10,7 +10,8 @@
 //   outside   the same cohesion hidden, the library without it (an effect outside the library:
 //             any name is a wrong one; unexplained or drift are honest answers)
 // SCREE_DEM_TRIALS=N trials per row (skipped when unset); SCREE_DEM_FIRST=K the first trial index
-// (default 0), so that two processes can share a row. Prints one line per trial and the table
+// (default 0), so that two processes can share a row; SCREE_DEM_SEEDS=K the workflow's seeds per
+// design point (default 5, dem_trial_setup.hpp). Prints one line per trial and the table
 // with exact 95 % intervals (Clopper-Pearson); docs/calibration.md has the numbers and command.
 #include <gtest/gtest.h>
 
@@ -58,6 +59,7 @@ Outcome run_trial(const JobSpec& base, const Row& row, std::uint64_t index) {
   const MeasuredExperiment measured = testing::weigh(dem(truth), weighing, 70000 + index, "DEM trial " + row.id);
   WorkflowOptions options = testing::dem_trial_options();
   if (row.cohesion_in_library) options.candidates.push_back("cohesion");
+  if (const char* seeds = std::getenv("SCREE_DEM_SEEDS")) options.seeds = std::atoi(seeds);
   const CalibrationReport r = run_calibration(measured, base, dem, options);
   Outcome o;
   o.kind = to_string(r.kind);
