@@ -41,21 +41,6 @@ void parallel_for_dynamic(std::size_t n, bool team, int chunk, const Body& body)
   for (std::size_t i = 0; i < n; ++i) body(i);
 }
 
-// body(i) for i in [0, n), split statically; true when body returned true for any i.
-template <class Body>
-bool parallel_any_static(std::size_t n, bool team, const Body& body) {
-  bool any = false;
-  if (!team) {
-    for (std::size_t i = 0; i < n; ++i)
-      if (body(i)) any = true;
-    return any;
-  }
-#pragma omp parallel for schedule(static) reduction(|| : any)
-  for (std::size_t i = 0; i < n; ++i)
-    if (body(i)) any = true;
-  return any;
-}
-
 // body(thread, threads) once on each thread of the team when `team`, else body(0, 1).
 template <class Body>
 void parallel_region(bool team, const Body& body) {
