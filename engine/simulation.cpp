@@ -108,6 +108,45 @@ void Simulation::run_until(double t_s) {
   while (time_s_ < t_s - 1e-12 * dt_s_) step();
 }
 
+namespace {
+
+// The arrays of the drift as plain pointers.
+struct DriftArrays {
+  Vec3* x;                      // positions (m)
+  Vec3* v;                      // velocities (m/s)
+  Vec3* w;                      // angular velocities (rad/s)
+  const Vec3* f;                // forces (N)
+  const Vec3* t;                // torques (N m)
+  const double* inv_m;          // 1/kg
+  const double* inv_i;          // 1/(kg m^2)
+  Vec3* eval_v;                 // velocities the next forces see (m/s)
+  Vec3* eval_w;                 // angular velocities the next forces see (rad/s)
+  const Vec3* position_at_build;  // positions at the last list build (m)
+};
+
+// Half kick and drift of particles [begin, end) (velocity Verlet, Allen & Tildesley 2017,
+// "Computer Simulation of Liquids", 2nd ed., sec. 3.2.1); true when one of them has moved more
+// than half the skin since the list was built. Takes everything by value: as a lambda capturing
+// the step's scalars and spans by reference, every store to a double forced the compiler to
+// reload them, and the drift took 32 % more time (perf samples on the Phi_L 0 % flow, one thread).
+bool drift_range(DriftArrays a, std::size_t begin, std::size_t end, double dt, bool synchronized, double limit2) {
+  const double half = 0.5 * dt;
+  bool any = false;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec3 dv = (half * a.inv_m[i]) * a.f[i];
+    const Vec3 dw = (half * a.inv_i[i]) * a.t[i];
+    a.v[i] += dv;
+    a.w[i] += dw;
+    a.x[i] += dt * a.v[i];
+    a.eval_v[i] = synchronized ? Vec3(a.v[i] + dv) : a.v[i];
+    a.eval_w[i] = synchronized ? Vec3(a.w[i] + dw) : a.w[i];
+    if ((a.x[i] - a.position_at_build[i]).squaredNorm() > limit2) any = true;
+  }
+  return any;
+}
+
+}  // namespace
+
 void Simulation::step() {
   const double dt = dt_s_;
   const double half = 0.5 * dt;
@@ -122,23 +161,13 @@ void Simulation::step() {
   // The drift also checks the Verlet-list displacement (one parallel loop, one barrier, instead
   // of a second pass over the positions).
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-  auto drift = [&](std::size_t i) {
-    const Vec3 dv = (half * inv_m[i]) * f[i];
-    const Vec3 dw = (half * inv_i[i]) * t[i];
-    v[i] += dv;
-    w[i] += dw;
-    x[i] += dt * v[i];
-    eval_velocity_m_s_[i] = synchronized ? Vec3(v[i] + dv) : v[i];
-    eval_angular_velocity_rad_s_[i] = synchronized ? Vec3(w[i] + dw) : w[i];
-    return (x[i] - position_at_build_m_[i]).squaredNorm() > limit2;
-  };
+  DriftArrays arrays{x.data(), v.data(), w.data(), f.data(), t.data(), inv_m.data(), inv_i.data(),
+                     eval_velocity_m_s_.data(), eval_angular_velocity_rad_s_.data(), position_at_build_m_.data()};
   std::atomic<bool> rebuild{false};
   parallel_region(step_uses_team(), [&](std::size_t thread, std::size_t threads) {
-    bool any = false;
+    const std::size_t begin = thread_first_particle(thread, threads);
     const std::size_t end = thread_first_particle(thread + 1, threads);
-    for (std::size_t i = thread_first_particle(thread, threads); i < end; ++i)
-      if (drift(i)) any = true;
-    if (any) rebuild.store(true, std::memory_order_relaxed);
+    if (drift_range(arrays, begin, end, dt, synchronized, limit2)) rebuild.store(true, std::memory_order_relaxed);
   });
   time_s_ += dt;
   ++steps_;
