@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
-#include "simulation.hpp"
+#include "simulation/simulation.hpp"
 
 namespace {
 
@@ -67,12 +67,14 @@ int main(int argc, char** argv) {
   std::string out_path;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
-    if (arg == "--steps" && a + 1 < argc) steps = std::stoul(argv[++a]);
+    if (arg == "--steps" && a + 1 < argc)
+      steps = std::stoul(argv[++a]);
     else if (arg == "--threads" && a + 1 < argc) {
       threads.clear();
       std::stringstream ss(argv[++a]);
       for (std::string t; std::getline(ss, t, ',');) threads.push_back(std::stoi(t));
-    } else if (arg == "--out" && a + 1 < argc) out_path = argv[++a];
+    } else if (arg == "--out" && a + 1 < argc)
+      out_path = argv[++a];
     else {
       std::cerr << "usage: scree-bench-column [--steps N] [--threads 1,2] [--out report.json]\n";
       return 2;
@@ -112,14 +114,16 @@ int main(int argc, char** argv) {
                        {"coordination_moving", d.coordination_moving()},
                        {"bytes_per_particle", static_cast<double>(mem.particle_bytes) / sim.particles().size()},
                        {"bytes_per_listed_pair", mem.pairs ? static_cast<double>(mem.contact_bytes) / mem.pairs : 0.0}};
-    std::printf("threads %d: %zu moving + %zu fixed, %zu steps in %.2f s -> %.3g moving-particle-steps/s "
-                "(%zu contacts, Z %.2f, %.0f B/particle, %.0f B/listed pair)\n",
-                t, sim.particles().moving_count(), sim.particles().fixed_count(), steps, wall_s, rate, contacts,
-                d.coordination_moving(), run["bytes_per_particle"].get<double>(), run["bytes_per_listed_pair"].get<double>());
+    std::printf(
+        "threads %d: %zu moving + %zu fixed, %zu steps in %.2f s -> %.3g moving-particle-steps/s "
+        "(%zu contacts, Z %.2f, %.0f B/particle, %.0f B/listed pair)\n",
+        t, sim.particles().moving_count(), sim.particles().fixed_count(), steps, wall_s, rate, contacts,
+        d.coordination_moving(), run["bytes_per_particle"].get<double>(), run["bytes_per_listed_pair"].get<double>());
     report["runs"].push_back(run);
   }
   if (report["runs"].size() >= 2) {
-    const double r1 = report["runs"][0]["moving_particle_steps_per_s"], r2 = report["runs"][1]["moving_particle_steps_per_s"];
+    const double r1 = report["runs"][0]["moving_particle_steps_per_s"],
+                 r2 = report["runs"][1]["moving_particle_steps_per_s"];
     report["speedup"] = r2 / r1;
     std::printf("speedup %d -> %d threads: %.2fx\n", threads[0], threads[1], r2 / r1);
   }

@@ -64,14 +64,18 @@ int main(int argc, char** argv) {
   std::string out_path;
   for (int a = 3; a < argc; ++a) {
     const std::string arg = argv[a];
-    if (arg == "--steps" && a + 1 < argc) steps = std::stoul(argv[++a]);
-    else if (arg == "--warm-up-s" && a + 1 < argc) warm_up_s = std::stod(argv[++a]);
-    else if (arg == "--repeat" && a + 1 < argc) repeat = std::stoi(argv[++a]);
+    if (arg == "--steps" && a + 1 < argc)
+      steps = std::stoul(argv[++a]);
+    else if (arg == "--warm-up-s" && a + 1 < argc)
+      warm_up_s = std::stod(argv[++a]);
+    else if (arg == "--repeat" && a + 1 < argc)
+      repeat = std::stoi(argv[++a]);
     else if (arg == "--threads" && a + 1 < argc) {
       threads.clear();
       std::stringstream ss(argv[++a]);
       for (std::string t; std::getline(ss, t, ',');) threads.push_back(std::stoi(t));
-    } else if (arg == "--out" && a + 1 < argc) out_path = argv[++a];
+    } else if (arg == "--out" && a + 1 < argc)
+      out_path = argv[++a];
     else {
       std::cerr << "scree-bench-flume: unknown argument " << arg << "\n";
       return 2;
@@ -88,9 +92,9 @@ int main(int argc, char** argv) {
   warm.remove_wall(sc.geometry.gate_wall);
   const auto warm_start = Clock::now();
   warm.run_until(warm.time_s() + warm_up_s);
-  std::printf("%s: %zu moving + %zu fixed, dt %.4g s; warm-up flow %.3f s simulated: %.1f s wall\n",
-              spec.name.c_str(), warm.particles().moving_count(), warm.particles().fixed_count(),
-              warm.time_step_s(), warm_up_s, seconds_since(warm_start));
+  std::printf("%s: %zu moving + %zu fixed, dt %.4g s; warm-up flow %.3f s simulated: %.1f s wall\n", spec.name.c_str(),
+              warm.particles().moving_count(), warm.particles().fixed_count(), warm.time_step_s(), warm_up_s,
+              seconds_since(warm_start));
 
   nlohmann::json report;
   report["benchmark"] = "flume_flow";
@@ -116,33 +120,36 @@ int main(int argc, char** argv) {
       rates[ti].push_back(rate);
       const std::size_t contacts = d.contacts_moving_moving + d.contacts_moving_fixed + d.contacts_moving_wall;
       const double all_bytes = static_cast<double>(mem.particle_bytes + mem.contact_bytes);
-      nlohmann::json run{{"threads", t},
-                         {"repeat", rep + 1},
-                         {"moving_particles", moving},
-                         {"fixed_particles", sim.particles().fixed_count()},
-                         {"wall_s", wall_s},
-                         {"cpu_s", cpu_s},
-                         {"moving_particle_steps_per_cpu_s", static_cast<double>(moving) * static_cast<double>(steps) / cpu_s},
-                         {"moving_particle_steps_per_s", rate},
-                         {"neighbor_rebuilds", sim.neighbor_rebuilds() - rebuilds0},
-                         {"pairs_listed", mem.pairs},
-                         {"contacts_moving_moving", d.contacts_moving_moving},
-                         {"contacts_moving_fixed", d.contacts_moving_fixed},
-                         {"contacts_moving_wall", d.contacts_moving_wall},
-                         {"particle_bytes", mem.particle_bytes},
-                         {"contact_bytes", mem.contact_bytes},
-                         {"bytes_per_particle", static_cast<double>(mem.particle_bytes) / sim.particles().size()},
-                         {"bytes_per_listed_pair", mem.pairs ? static_cast<double>(mem.contact_bytes) / mem.pairs : 0.0},
-                         {"bytes_per_contact", contacts ? static_cast<double>(mem.contact_bytes) / contacts : 0.0},
-                         {"bytes_per_moving_particle_all", moving ? all_bytes / moving : 0.0}};
-      std::printf("threads %d (run %d): %zu steps in %.2f s wall (%.2f s CPU) -> %.3g moving-particle-steps/s "
-                  "(%.3g per CPU-s); %zu rebuilds, "
-                  "%zu pairs listed, contacts %zu grain-grain + %zu grain-base + %zu grain-wall; "
-                  "%.0f B/particle, %.0f B/listed pair, %.0f B/contact, %.0f B in all per moving grain\n",
-                  t, rep + 1, steps, wall_s, cpu_s, rate, run["moving_particle_steps_per_cpu_s"].get<double>(), static_cast<std::size_t>(run["neighbor_rebuilds"].get<std::uint64_t>()),
-                  mem.pairs, d.contacts_moving_moving, d.contacts_moving_fixed, d.contacts_moving_wall,
-                  run["bytes_per_particle"].get<double>(), run["bytes_per_listed_pair"].get<double>(),
-                  run["bytes_per_contact"].get<double>(), run["bytes_per_moving_particle_all"].get<double>());
+      nlohmann::json run{
+          {"threads", t},
+          {"repeat", rep + 1},
+          {"moving_particles", moving},
+          {"fixed_particles", sim.particles().fixed_count()},
+          {"wall_s", wall_s},
+          {"cpu_s", cpu_s},
+          {"moving_particle_steps_per_cpu_s", static_cast<double>(moving) * static_cast<double>(steps) / cpu_s},
+          {"moving_particle_steps_per_s", rate},
+          {"neighbor_rebuilds", sim.neighbor_rebuilds() - rebuilds0},
+          {"pairs_listed", mem.pairs},
+          {"contacts_moving_moving", d.contacts_moving_moving},
+          {"contacts_moving_fixed", d.contacts_moving_fixed},
+          {"contacts_moving_wall", d.contacts_moving_wall},
+          {"particle_bytes", mem.particle_bytes},
+          {"contact_bytes", mem.contact_bytes},
+          {"bytes_per_particle", static_cast<double>(mem.particle_bytes) / sim.particles().size()},
+          {"bytes_per_listed_pair", mem.pairs ? static_cast<double>(mem.contact_bytes) / mem.pairs : 0.0},
+          {"bytes_per_contact", contacts ? static_cast<double>(mem.contact_bytes) / contacts : 0.0},
+          {"bytes_per_moving_particle_all", moving ? all_bytes / moving : 0.0}};
+      std::printf(
+          "threads %d (run %d): %zu steps in %.2f s wall (%.2f s CPU) -> %.3g moving-particle-steps/s "
+          "(%.3g per CPU-s); %zu rebuilds, "
+          "%zu pairs listed, contacts %zu grain-grain + %zu grain-base + %zu grain-wall; "
+          "%.0f B/particle, %.0f B/listed pair, %.0f B/contact, %.0f B in all per moving grain\n",
+          t, rep + 1, steps, wall_s, cpu_s, rate, run["moving_particle_steps_per_cpu_s"].get<double>(),
+          static_cast<std::size_t>(run["neighbor_rebuilds"].get<std::uint64_t>()), mem.pairs, d.contacts_moving_moving,
+          d.contacts_moving_fixed, d.contacts_moving_wall, run["bytes_per_particle"].get<double>(),
+          run["bytes_per_listed_pair"].get<double>(), run["bytes_per_contact"].get<double>(),
+          run["bytes_per_moving_particle_all"].get<double>());
       report["runs"].push_back(run);
     }
   }

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "scenario/channel_sample.hpp"
-#include "scenario/flume_scenario.hpp"
 #include <fstream>
 #include <sstream>
+#include "scenario/channel_sample.hpp"
+#include "scenario/flume_scenario.hpp"
 
 #include "spec/job_spec_json.hpp"
 
@@ -37,11 +37,12 @@ void trace(const char* phase, double t, const Simulation& sim, const FlumeProfil
   const Diagnostics d = sim.diagnostics();
   const Vec3 w = sim.particles().position_m()[fastest];
   const Vec3 vf = sim.particles().velocity_m_s()[fastest];
-  std::printf("   fastest world (%.3f %.3f %.3f) v (%.3f %.3f %.3f) r %.4f\n", w.x(), w.y(), w.z(), vf.x(), vf.y(), vf.z(),
-              sim.particles().radius_m()[fastest]);
-  std::printf("%s %7.3f ke_mean %.3e vmax %.4f p50 %.5f p90 %.5f p99 %.5f p999 %.5f above %zu fastest x %.3f h %.3f touch %d\n",
-              phase, t, d.kinetic_energy_mean_j(), sorted.back(), q(0.5), q(0.9), q(0.99), q(0.999), above,
-              g.x_m[fastest], g.height_m[fastest], static_cast<int>(g.in_contact[fastest]));
+  std::printf("   fastest world (%.3f %.3f %.3f) v (%.3f %.3f %.3f) r %.4f\n", w.x(), w.y(), w.z(), vf.x(), vf.y(),
+              vf.z(), sim.particles().radius_m()[fastest]);
+  std::printf(
+      "%s %7.3f ke_mean %.3e vmax %.4f p50 %.5f p90 %.5f p99 %.5f p999 %.5f above %zu fastest x %.3f h %.3f touch %d\n",
+      phase, t, d.kinetic_energy_mean_j(), sorted.back(), q(0.5), q(0.9), q(0.99), q(0.999), above, g.x_m[fastest],
+      g.height_m[fastest], static_cast<int>(g.in_contact[fastest]));
   std::fflush(stdout);
 }
 // Follows the fastest grain for 4000 steps: its speed, spin and every contact (overlap, partner).
@@ -64,14 +65,16 @@ void watch(Simulation& sim) {
     for (std::size_t k = 0; k < sim.walls().size(); ++k) {
       if (!sim.wall_active(k)) continue;
       const double d = (x - sim.walls()[k].closest_point(x)).norm();
-      if (d < p.radius_m()[i]) std::printf("    wall %zu %s overlap %.3e\n", k, sim.walls()[k].name.c_str(), p.radius_m()[i] - d);
+      if (d < p.radius_m()[i])
+        std::printf("    wall %zu %s overlap %.3e\n", k, sim.walls()[k].name.c_str(), p.radius_m()[i] - d);
     }
     for (std::size_t j = 0; j < p.size(); ++j) {
       if (j == i) continue;
       const double d = (x - p.position_m()[j]).norm();
       const double o = p.radius_m()[i] + p.radius_m()[j] - d;
-      if (o > 0) std::printf("    %s %zu r %.4f overlap %.3e speed %.4f\n", j < p.moving_count() ? "grain" : "base", (std::size_t)p.id()[j],
-                             p.radius_m()[j], o, p.velocity_m_s()[j].norm());
+      if (o > 0)
+        std::printf("    %s %zu r %.4f overlap %.3e speed %.4f\n", j < p.moving_count() ? "grain" : "base",
+                    (std::size_t)p.id()[j], p.radius_m()[j], o, p.velocity_m_s()[j].norm());
     }
   }
 }
@@ -80,7 +83,9 @@ void watch(Simulation& sim) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s JOB.json [--settle-s S] [--flow-s S] [--every-s S] [--settle-integrator verlet|spec]\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s JOB.json [--settle-s S] [--flow-s S] [--every-s S] [--settle-integrator verlet|spec]\n",
+                 argv[0]);
     return 2;
   }
   double settle_s = 3.0, flow_s = 0.0, every_s = 0.02, watch_s = -1.0;
@@ -92,10 +97,14 @@ int main(int argc, char** argv) {
       continue;
     }
     const double val = std::stod(argv[k + 1]);
-    if (a == "--settle-s") settle_s = val;
-    else if (a == "--flow-s") flow_s = val;
-    else if (a == "--every-s") every_s = val;
-    else if (a == "--watch-s") watch_s = val;
+    if (a == "--settle-s")
+      settle_s = val;
+    else if (a == "--flow-s")
+      flow_s = val;
+    else if (a == "--every-s")
+      every_s = val;
+    else if (a == "--watch-s")
+      watch_s = val;
   }
   std::ifstream in(argv[1]);
   std::stringstream text;
@@ -112,7 +121,8 @@ int main(int argc, char** argv) {
   // As scree-sim does: the settling with standard velocity Verlet, the flow with run.integrator
   // (--settle-integrator spec traces the settling with run.integrator instead).
   if (!settle_with_spec_integrator) sim.set_integrator(Integrator::standard_verlet);
-  std::printf("grains %zu fixed %zu dt %.3e\n", sim.particles().moving_count(), sim.particles().fixed_count(), sim.time_step_s());
+  std::printf("grains %zu fixed %zu dt %.3e\n", sim.particles().moving_count(), sim.particles().fixed_count(),
+              sim.time_step_s());
   while (sim.time_s() < settle_s - 1e-12) {
     sim.run_until(sim.time_s() + every_s);
     trace("settle", sim.time_s(), sim, sc.geometry.profile, sc.species_names, rest);

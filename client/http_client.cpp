@@ -119,7 +119,9 @@ struct Progress {
 }  // namespace
 
 HttpClient::HttpClient(std::string server_url, std::string api_key, TransportOptions transport)
-    : url_text_(std::move(server_url)), url_(parse_server_url(url_text_)), api_key_(std::move(api_key)),
+    : url_text_(std::move(server_url)),
+      url_(parse_server_url(url_text_)),
+      api_key_(std::move(api_key)),
       transport_(std::move(transport)) {}
 
 HttpResponse HttpClient::request(const std::string& method, const std::string& target, const std::string& body,

@@ -50,8 +50,8 @@ std::string svg_to_png(std::string_view svg, double scale) {
     throw std::runtime_error("the PNG would be " + std::to_string(static_cast<long long>(width_px)) + " x " +
                              std::to_string(static_cast<long long>(height_px)) + " pixels, more than 32767 a side");
 
-  const Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(width_px),
-                                                   static_cast<int>(height_px)));
+  const Surface surface(
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(width_px), static_cast<int>(height_px)));
   check(cairo_surface_status(surface.get()), "image surface");
   const Cairo cr(cairo_create(surface.get()));
   check(cairo_status(cr.get()), "drawing context");

@@ -17,6 +17,7 @@ packages=(
   libpng-dev libfontconfig-dev       # client tests: PNG read back by libpng, glyph coverage by fontconfig
   openssl                            # client tests: a self-signed certificate for the https server
   libgtest-dev libgmock-dev
+  clang-format                       # tests: the source_format test (deploy/check-format.sh)
   curl
   wrk                                # bench/server_runout.sh (a benchmark; no test needs it)
   jq python3                         # bench/repose-study.sh, bench/validation.sh and bench/liggghts/ (no test needs them)

@@ -11,9 +11,9 @@ add_library(scree_engine
   neighbor/pair_list.cpp
   neighbor/fixed_particle_index.cpp
   integrate/stable_timestep.cpp
-  simulation.cpp
-  simulation_snapshot.cpp
-  contact_forces.cpp
+  simulation/simulation.cpp
+  simulation/simulation_snapshot.cpp
+  simulation/contact_forces.cpp
 )
 # The vectorised contact kernel: sqrt that does not set errno and selects that may evaluate both
 # sides, so its loops vectorise. Neither option changes a computed value (IEEE operations either

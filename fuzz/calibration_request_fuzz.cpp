@@ -25,7 +25,8 @@ int calibration_request(const std::uint8_t* data, std::size_t size) {
   const nlohmann::json body = parse_json(as_text(data, size));
   if (body.is_discarded()) return 0;
   const server::CalibrationRequestParse parsed = server::parse_calibration_request(body, lookup);
-  check(parsed.normalised.has_value() == parsed.errors.empty(), "parse_calibration_request: a request and errors, or neither");
+  check(parsed.normalised.has_value() == parsed.errors.empty(),
+        "parse_calibration_request: a request and errors, or neither");
   check_pointers(parsed.errors, "parse_calibration_request");
   if (!parsed.normalised) return 0;
   const server::CalibrationRequestParse again = server::parse_calibration_request(*parsed.normalised, lookup);

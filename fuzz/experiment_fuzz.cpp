@@ -17,7 +17,8 @@ int experiment(const std::uint8_t* data, std::size_t size) {
   check_pointers_within(server_errors, doc, "validate_experiment");
 
   const calibrate::ExperimentParse measured = calibrate::parse_experiment(doc);
-  check(measured.experiment.has_value() == measured.errors.empty(), "parse_experiment: an experiment and errors, or neither");
+  check(measured.experiment.has_value() == measured.errors.empty(),
+        "parse_experiment: an experiment and errors, or neither");
   check_pointers_within(measured.errors, doc, "parse_experiment");
   if (measured.experiment) {
     const auto& d = measured.experiment->deposit;

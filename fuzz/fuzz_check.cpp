@@ -18,14 +18,16 @@ bool well_formed(const std::string& pointer) {
   if (pointer.empty()) return true;
   if (pointer.front() != '/') return false;
   for (std::size_t i = 0; i < pointer.size(); ++i)
-    if (pointer[i] == '~' && (i + 1 == pointer.size() || (pointer[i + 1] != '0' && pointer[i + 1] != '1'))) return false;
+    if (pointer[i] == '~' && (i + 1 == pointer.size() || (pointer[i + 1] != '0' && pointer[i + 1] != '1')))
+      return false;
   return true;
 }
 }  // namespace
 
 void check_pointers(const FieldErrors& errors, std::string_view where) {
   for (const FieldError& e : errors)
-    check(well_formed(e.pointer), std::string(where) + ": malformed JSON pointer '" + e.pointer + "' (" + e.message + ")");
+    check(well_formed(e.pointer),
+          std::string(where) + ": malformed JSON pointer '" + e.pointer + "' (" + e.message + ")");
 }
 
 void check_pointers_within(const FieldErrors& errors, const nlohmann::json& doc, std::string_view where) {
@@ -39,8 +41,8 @@ void check_pointers_within(const FieldErrors& errors, const nlohmann::json& doc,
     } catch (const nlohmann::json::exception&) {
       found = false;  // e.g. a token that is not an index into an array
     }
-    check(parent.empty() || found,
-          std::string(where) + ": error at '" + e.pointer + "' whose parent is not in the document (" + e.message + ")");
+    check(parent.empty() || found, std::string(where) + ": error at '" + e.pointer +
+                                       "' whose parent is not in the document (" + e.message + ")");
   }
 }
 

@@ -41,7 +41,8 @@ class NoRunExecutor final : public Executor {
 class Api {
  public:
   Api() {
-    const std::filesystem::path base = std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
+    const std::filesystem::path base =
+        std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
     std::string templ = (base / "scree-fuzz-http-XXXXXX").string();
     check(::mkdtemp(templ.data()) != nullptr, "mkdtemp failed");
     dir_ = templ;
@@ -49,8 +50,8 @@ class Api {
     WorkerPoolOptions no_workers;
     no_workers.workers = 0;
     pool_ = std::make_unique<WorkerPool>(*store_, executor_, metrics_, log_, no_workers);
-    ctx_ = std::make_unique<ApiContext>(
-        ApiContext{*store_, *pool_, metrics_, log_, keys_, false, "{}", "{}", "fuzz", nullptr, AdmissionLimits{}, nullptr});
+    ctx_ = std::make_unique<ApiContext>(ApiContext{*store_, *pool_, metrics_, log_, keys_, false, "{}", "{}", "fuzz",
+                                                   nullptr, AdmissionLimits{}, nullptr});
     router_ = std::make_unique<Router>(make_router(*ctx_));
   }
   ~Api() {

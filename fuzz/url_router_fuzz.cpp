@@ -21,17 +21,35 @@ using server::Router;
 Router route_table() {
   Router r;
   const server::Handler none = [](const server::Request&) { return server::Response{}; };
-  for (const auto& [method, pattern] : std::array<std::pair<const char*, const char*>, 28>{{
-           {"DELETE", "/v1/calibrations/{id}"}, {"DELETE", "/v1/jobs/{id}"}, {"GET", "/healthz"}, {"GET", "/metrics"},
-           {"GET", "/v1/calibrations"}, {"GET", "/v1/calibrations/{id}"}, {"GET", "/v1/calibrations/{id}/jobs"},
-           {"GET", "/v1/calibrations/{id}/report"}, {"GET", "/v1/calibrations/{id}/report.md"}, {"GET", "/v1/experiments"},
-           {"GET", "/v1/experiments/{id}"}, {"GET", "/v1/jobs"}, {"GET", "/v1/jobs/{id}"},
-           {"GET", "/v1/jobs/{id}/compare/{experiment_id}"}, {"GET", "/v1/jobs/{id}/result"},
-           {"GET", "/v1/jobs/{id}/result/deposit"}, {"GET", "/v1/jobs/{id}/result/series"},
-           {"GET", "/v1/jobs/{id}/result/stations"}, {"GET", "/v1/openapi.json"}, {"GET", "/v1/runout"},
-           {"GET", "/v1/schemas/experiment.json"}, {"GET", "/v1/schemas/job.json"}, {"POST", "/v1/calibrations"},
-           {"POST", "/v1/calibrations/{id}:cancel"}, {"POST", "/v1/experiments"}, {"POST", "/v1/jobs"},
-           {"POST", "/v1/jobs/{id}:cancel"}, {"POST", "/v1/jobs:validate"}}})
+  for (const auto& [method, pattern] :
+       std::array<std::pair<const char*, const char*>, 28>{{{"DELETE", "/v1/calibrations/{id}"},
+                                                            {"DELETE", "/v1/jobs/{id}"},
+                                                            {"GET", "/healthz"},
+                                                            {"GET", "/metrics"},
+                                                            {"GET", "/v1/calibrations"},
+                                                            {"GET", "/v1/calibrations/{id}"},
+                                                            {"GET", "/v1/calibrations/{id}/jobs"},
+                                                            {"GET", "/v1/calibrations/{id}/report"},
+                                                            {"GET", "/v1/calibrations/{id}/report.md"},
+                                                            {"GET", "/v1/experiments"},
+                                                            {"GET", "/v1/experiments/{id}"},
+                                                            {"GET", "/v1/jobs"},
+                                                            {"GET", "/v1/jobs/{id}"},
+                                                            {"GET", "/v1/jobs/{id}/compare/{experiment_id}"},
+                                                            {"GET", "/v1/jobs/{id}/result"},
+                                                            {"GET", "/v1/jobs/{id}/result/deposit"},
+                                                            {"GET", "/v1/jobs/{id}/result/series"},
+                                                            {"GET", "/v1/jobs/{id}/result/stations"},
+                                                            {"GET", "/v1/openapi.json"},
+                                                            {"GET", "/v1/runout"},
+                                                            {"GET", "/v1/schemas/experiment.json"},
+                                                            {"GET", "/v1/schemas/job.json"},
+                                                            {"POST", "/v1/calibrations"},
+                                                            {"POST", "/v1/calibrations/{id}:cancel"},
+                                                            {"POST", "/v1/experiments"},
+                                                            {"POST", "/v1/jobs"},
+                                                            {"POST", "/v1/jobs/{id}:cancel"},
+                                                            {"POST", "/v1/jobs:validate"}}})
     r.add(method, pattern, server::Access::open, none);
   return r;
 }
@@ -60,7 +78,8 @@ std::string substitute(const std::string& pattern, const std::map<std::string, s
     const auto close = pattern.find('}', i);
     const bool starts_segment = i == 0 || pattern[i - 1] == '/';
     const auto slash = pattern.find('/', i);
-    if (pattern[i] == '{' && starts_segment && close != std::string::npos && (slash == std::string::npos || close < slash)) {
+    if (pattern[i] == '{' && starts_segment && close != std::string::npos &&
+        (slash == std::string::npos || close < slash)) {
       const auto it = params.find(pattern.substr(i + 1, close - i - 1));
       if (it == params.end()) return "(parameter missing)";
       out += it->second;
@@ -88,13 +107,15 @@ void check_target(std::string_view target) {
   // when every pair has a key or a value.
   bool comparable = true;
   for (const auto& [key, value] : parsed->query) comparable = comparable && !(key.empty() && value.empty());
-  if (comparable) check(reparsed->query == parsed->query, "parse_target: the re-encoded query decodes to another query");
+  if (comparable)
+    check(reparsed->query == parsed->query, "parse_target: the re-encoded query decodes to another query");
 }
 
 void check_route(const Router& router, const std::string& method, const std::string& path) {
   const server::Match m = router.match(method, path);
   if (m.route) {
-    check(m.route->method == method || (method == "HEAD" && m.route->method == "GET"), "router: a route of another method");
+    check(m.route->method == method || (method == "HEAD" && m.route->method == "GET"),
+          "router: a route of another method");
     check(substitute(m.route->pattern, m.params) == path, "router: pattern and parameters do not give the path back");
     for (const auto& [name, value] : m.params) check(!value.empty(), "router: an empty path parameter");
   }

@@ -37,7 +37,8 @@ std::size_t reference_sequence(std::string_view text, std::size_t at, char32_t& 
   if (in(b0, 0xF0, 0xF4)) {
     const unsigned lo = b0 == 0xF0 ? 0x90 : 0x80, hi = b0 == 0xF4 ? 0x8F : 0xBF;
     if (left < 4 || !in(byte(1), lo, hi) || !in(byte(2), 0x80, 0xBF) || !in(byte(3), 0x80, 0xBF)) return 0;
-    cp = (char32_t{b0} & 0x07) << 18 | char32_t(byte(1) & 0x3F) << 12 | char32_t(byte(2) & 0x3F) << 6 | (byte(3) & 0x3F);
+    cp =
+        (char32_t{b0} & 0x07) << 18 | char32_t(byte(1) & 0x3F) << 12 | char32_t(byte(2) & 0x3F) << 6 | (byte(3) & 0x3F);
     return 4;
   }
   return 0;
@@ -52,9 +53,9 @@ int utf8(const std::uint8_t* data, std::size_t size) {
   for (std::size_t at = 0; at < text.size(); ++at) {
     char32_t cp = 0;
     const std::size_t n = reference_sequence(text, at, cp);
-    check(utf8_sequence_at(text, at) == n,
-          "utf8_sequence_at disagrees with the reference at byte " + std::to_string(at) + " (reference " +
-              std::to_string(n) + ", got " + std::to_string(utf8_sequence_at(text, at)) + ")");
+    check(utf8_sequence_at(text, at) == n, "utf8_sequence_at disagrees with the reference at byte " +
+                                               std::to_string(at) + " (reference " + std::to_string(n) + ", got " +
+                                               std::to_string(utf8_sequence_at(text, at)) + ")");
     if ((static_cast<unsigned char>(text[at]) & 0xC0) != 0x80) ++non_continuation;
   }
   for (std::size_t at = 0; at < text.size();) {

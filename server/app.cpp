@@ -45,7 +45,8 @@ std::string find_sim(const std::string& configured) {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    for (const fs::path& p : {self.parent_path() / "scree-sim", self.parent_path() / ".." / "engine" / "cli" / "scree-sim"})
+    for (const fs::path& p :
+         {self.parent_path() / "scree-sim", self.parent_path() / ".." / "engine" / "cli" / "scree-sim"})
       if (executable(p)) return fs::weakly_canonical(p).string();
   }
   return SCREE_SIM_DEFAULT_PATH;
@@ -99,7 +100,8 @@ std::optional<boost::asio::ip::address> listen_address(const ServerOptions& o, c
 
 // The executor that --executor names, running `sim`; nullptr, the reason on stderr, when it cannot
 // be set up. `slurm` points at it when it is the Slurm executor.
-std::unique_ptr<Executor> make_executor(const ServerOptions& o, const std::string& sim, Log& log, SlurmExecutor*& slurm) {
+std::unique_ptr<Executor> make_executor(const ServerOptions& o, const std::string& sim, Log& log,
+                                        SlurmExecutor*& slurm) {
   slurm = nullptr;
   if (o.executor != "slurm")
     return std::make_unique<LocalProcessExecutor>(sim, fs::path(o.db_path + ".work"), o.kill_grace_s, o.job_nice,
@@ -146,7 +148,8 @@ std::unique_ptr<Store> open_store(const ServerOptions& o, SlurmExecutor* slurm, 
       }
     const int requeued = store->write([](Db& db) { return requeue_running(db, kJobs, now_rfc3339()); });
     if (requeued > 0) log.info(std::to_string(requeued) + " job(s) that were running are queued again");
-    const int requeued_calibrations = store->write([](Db& db) { return requeue_running(db, kCalibrations, now_rfc3339()); });
+    const int requeued_calibrations =
+        store->write([](Db& db) { return requeue_running(db, kCalibrations, now_rfc3339()); });
     if (requeued_calibrations > 0)
       log.info(std::to_string(requeued_calibrations) + " calibration(s) that were running are queued again");
     const int hashed = store->write([](Db& db) { return backfill_spec_hashes(db); });
@@ -167,8 +170,9 @@ void log_started(const ServerOptions& o, const SlurmExecutor* slurm, const std::
              slurm->options().work_dir.string() + ", scree-sim " + slurm->options().sim_path);
   else
     log.info("database " + o.db_path + ", " + std::to_string(o.workers) + " worker(s) x " +
-             (o.threads_per_job > 0 ? std::to_string(o.threads_per_job) + " thread(s)"
-                                    : "threads chosen per job (" + std::to_string(o.cores) + " cores shared by the jobs in demand)") +
+             (o.threads_per_job > 0
+                  ? std::to_string(o.threads_per_job) + " thread(s)"
+                  : "threads chosen per job (" + std::to_string(o.cores) + " cores shared by the jobs in demand)") +
              ", scree-sim " + sim);
 }
 
@@ -194,19 +198,19 @@ int serve(const ServerOptions& o, const ServerParts& parts, Log& log) {
                   {o.workers, o.threads_per_job, o.cores, o.progress_interval_s, 1.0, run_limits});
   CalibrationRunner calibrations(parts.store, pool, log);
   ReadCache read_cache(o.read_cache_entries);
-  ApiContext ctx{.store = parts.store,
-                 .pool = pool,
-                 .metrics = metrics,
-                 .log = log,
-                 .keys = parts.keys,
-                 .private_reads = o.private_reads,
-                 .openapi_text = std::string(openapi_text()),
-                 .experiment_schema_text = std::string(experiment_schema_text()),
-                 .version = SCREE_SERVER_VERSION,
-                 .calibrations = &calibrations,
-                 .admission = {o.max_job_grains, o.max_job_memory_bytes, o.max_job_cpu_hours, o.max_key_cpu_hours,
-                               cost_model},
-                 .read_cache = o.read_cache_entries > 0 ? &read_cache : nullptr};
+  ApiContext ctx{
+      .store = parts.store,
+      .pool = pool,
+      .metrics = metrics,
+      .log = log,
+      .keys = parts.keys,
+      .private_reads = o.private_reads,
+      .openapi_text = std::string(openapi_text()),
+      .experiment_schema_text = std::string(experiment_schema_text()),
+      .version = SCREE_SERVER_VERSION,
+      .calibrations = &calibrations,
+      .admission = {o.max_job_grains, o.max_job_memory_bytes, o.max_job_cpu_hours, o.max_key_cpu_hours, cost_model},
+      .read_cache = o.read_cache_entries > 0 ? &read_cache : nullptr};
   const Router router = make_router(ctx);
 
   boost::asio::io_context ioc(o.http_threads);
@@ -231,7 +235,8 @@ int serve(const ServerOptions& o, const ServerParts& parts, Log& log) {
   calibrations.start();
   http->start();
   const auto bound = http->local_endpoint();
-  const std::string host = bound.address().is_v6() ? "[" + bound.address().to_string() + "]" : bound.address().to_string();
+  const std::string host =
+      bound.address().is_v6() ? "[" + bound.address().to_string() + "]" : bound.address().to_string();
   log_started(o, parts.slurm, parts.sim, log);
   std::cout << "listening on http://" << host << ":" << bound.port() << std::endl;
 
@@ -239,9 +244,9 @@ int serve(const ServerOptions& o, const ServerParts& parts, Log& log) {
   for (int i = 1; i < o.http_threads; ++i) threads.emplace_back([&] { ioc.run(); });
   ioc.run();
   for (std::thread& t : threads) t.join();
-  http.reset();  // write requests already taken finish
+  http.reset();         // write requests already taken finish
   calibrations.stop();  // the running calibration goes back to the queue
-  pool.stop();  // running jobs are interrupted and put back in the queue
+  pool.stop();          // running jobs are interrupted and put back in the queue
   return 0;
 }
 

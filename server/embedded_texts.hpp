@@ -5,7 +5,7 @@
 
 namespace scree::server {
 
-std::string_view openapi_text();             // schemas/openapi.json
-std::string_view experiment_schema_text();   // schemas/experiment.schema.json
+std::string_view openapi_text();            // schemas/openapi.json
+std::string_view experiment_schema_text();  // schemas/experiment.schema.json
 
 }  // namespace scree::server

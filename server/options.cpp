@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <iterator>
 #include <fstream>
-#include <vector>
+#include <iterator>
 #include <thread>
+#include <vector>
 
 namespace scree::server {
 
@@ -16,7 +16,8 @@ const char* usage_text() {
          "                    [--insecure] [--http-threads K] [--write-threads W] [--max-pending-writes N]\n"
          "                    [--kill-grace-s S] [--progress-interval-s S]\n"
          "                    [--max-job-grains N] [--max-job-memory-bytes B] [--max-job-cpu-hours H]\n"
-         "                    [--max-key-cpu-hours H] [--job-...] [--config FILE] [--executor local|slurm] [--slurm-...]\n"
+         "                    [--max-key-cpu-hours H] [--job-...] [--config FILE] [--executor local|slurm] "
+         "[--slurm-...]\n"
          "\n"
          "  --db PATH              SQLite database file (default scree.db; created when missing)\n"
          "  --listen HOST:PORT     address to listen on (default 127.0.0.1:8080; port 0 picks a free port)\n"
@@ -43,7 +44,8 @@ const char* usage_text() {
          "  --job-memory-floor-bytes B  that floor (default 1073741824)\n"
          "  --job-wall-factor F    each run's wall-clock limit: floor + F x estimated CPU-seconds / threads (10)\n"
          "  --job-wall-floor-s S   that floor (default 600)\n"
-         "  --checkpoint-every-s S each flume run (local or Slurm) checkpoints every S simulated seconds (default 0.5;\n"
+         "  --checkpoint-every-s S each flume run (local or Slurm) checkpoints every S simulated seconds (default "
+         "0.5;\n"
          "                         0: no checkpoints); a run cut off by a crash or restart resumes from it\n"
          "  --checkpoint-every-min M  ... or every M wall minutes, whichever comes first (default 5)\n"
          "  --job-nice N           added to each run's nice value, 0 to 19 (default 10: runs yield the CPU to\n"
@@ -195,8 +197,10 @@ void append_config_file(const std::string& path, std::vector<Word>& words, Field
       continue;
     }
     if (is_switch(flag)) {
-      if (value == "true") words.push_back({flag, origin});
-      else if (value != "false") errors.push_back({origin + "/" + flag, "must be true or false"});
+      if (value == "true")
+        words.push_back({flag, origin});
+      else if (value != "false")
+        errors.push_back({origin + "/" + flag, "must be true or false"});
       continue;
     }
     if (eq == std::string::npos || value.empty()) {
@@ -236,7 +240,8 @@ void apply_setting(const std::string& flag, const std::string& value, const std:
       return;
     }
     o.host = value.substr(0, colon);
-    if (o.host.size() >= 2 && o.host.front() == '[' && o.host.back() == ']') o.host = o.host.substr(1, o.host.size() - 2);
+    if (o.host.size() >= 2 && o.host.front() == '[' && o.host.back() == ']')
+      o.host = o.host.substr(1, o.host.size() - 2);
     o.port = static_cast<unsigned short>(n);
   } else if (flag == "--sim") {
     o.sim_path = value;
@@ -322,7 +327,8 @@ ServerOptions parse_options(int argc, const char* const* argv, FieldErrors& erro
   }
   if (o.executor == "slurm") {
     if (o.slurm.work_dir.empty())
-      errors.push_back({"/--slurm-workdir", "--executor slurm needs a working directory shared with the compute nodes"});
+      errors.push_back(
+          {"/--slurm-workdir", "--executor slurm needs a working directory shared with the compute nodes"});
     if (o.workers == 0) o.workers = 64;
     if (o.threads_per_job == 0) o.threads_per_job = 1;
   }

@@ -22,6 +22,9 @@ target_link_libraries(scree_no_allocation_tests PRIVATE scree_engine GTest::gtes
 target_include_directories(scree_no_allocation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(scree_no_allocation_tests DISCOVERY_TIMEOUT 60)
 
+# Every C++ source is clang-formatted (.clang-format at the root; deploy/check-format.sh --fix).
+add_test(NAME source_format COMMAND bash ${PROJECT_SOURCE_DIR}/deploy/check-format.sh)
+
 # The core library's own tests (it is built whatever SCREE_MODULES holds).
 add_subdirectory(core)
 

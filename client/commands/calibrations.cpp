@@ -74,7 +74,8 @@ std::string verdict_text(const nlohmann::json& v) {
     out += "  seeds ";
     out += cell(v["seeds"]);
   }
-  if (v.contains("w1_before_m") && v["w1_before_m"].is_number() && v.contains("w1_after_m") && v["w1_after_m"].is_number()) {
+  if (v.contains("w1_before_m") && v["w1_before_m"].is_number() && v.contains("w1_after_m") &&
+      v["w1_after_m"].is_number()) {
     out += "  W1 ";
     out += cell(v["w1_before_m"], 3);
     out += " -> ";
@@ -112,9 +113,12 @@ void print_summary(const Context& ctx, const nlohmann::json& c) {
 
 int follow(const Context& ctx, const std::string& id, bool cancel_on_interrupt, const Outputs& outputs) {
   const HttpClient client = ctx.client();
-  const FollowedWork work{"calibration", id, "/v1/calibrations/" + id,
+  const FollowedWork work{"calibration",
+                          id,
+                          "/v1/calibrations/" + id,
                           "scree calibration wait " + id + ", scree calibration cancel " + id,
-                          calibration_progress_text, simulations_fraction};
+                          calibration_progress_text,
+                          simulations_fraction};
   WaitOptions options;
   options.cancel_on_interrupt = cancel_on_interrupt;
   const std::optional<nlohmann::json> followed = follow_until_final(ctx, client, work, options);
@@ -134,7 +138,8 @@ std::string experiment_arg(const Context& ctx, const std::string& text) {
   if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos) return job_id_arg(text);
   // A file: store it first.
   const nlohmann::json doc = nlohmann::json::parse(read_text_file(text), nullptr, false);
-  if (doc.is_discarded()) throw UsageError(text + " is not valid JSON (an experiment document, or give an experiment id)");
+  if (doc.is_discarded())
+    throw UsageError(text + " is not valid JSON (an experiment document, or give an experiment id)");
   const nlohmann::json created = ctx.client().post_json("/v1/experiments", doc);
   const std::string id = std::to_string(created.value("id", 0LL));
   ctx.err << "experiment " << id << " added from " << text << "\n";
@@ -153,7 +158,8 @@ int cmd_calibrate(const Context& ctx, const std::vector<std::string>& words) {
   if (!args.value("base")) throw UsageError("--base JOB.json is required");
   const std::string base_path = *args.value("base");
   const nlohmann::json base = nlohmann::json::parse(read_text_file(base_path), nullptr, false);
-  if (base.is_discarded()) throw UsageError(base_path + " is not valid JSON (scree validate " + base_path + " shows where)");
+  if (base.is_discarded())
+    throw UsageError(base_path + " is not valid JSON (scree validate " + base_path + " shows where)");
   nlohmann::json body = {{"base", base}};
   if (const auto c = args.value("candidates")) body["candidates"] = split_comma_list(*c);
   if (args.value("seeds")) body["seeds"] = integer_option(args, "seeds");
@@ -227,9 +233,10 @@ int cmd_calibration_list(const Context& ctx, const std::vector<std::string>& wor
   Table table({"ID", "NAME", "EXPERIMENT", "STATUS", "SIMULATIONS", "VERDICT", "CREATED"});
   for (const auto& c : page.value("items", nlohmann::json::array())) {
     const nlohmann::json p = c.value("progress", nlohmann::json::object());
-    table.add_row({cell_at(c, "id"), cell_at(c, "name"), cell_at(c, "experiment_id"), cell_at(c, "status"),
-                   std::to_string(p.value("simulations_done", 0LL)) + "/" + std::to_string(p.value("simulations_total", 0LL)),
-                   verdict_text(c.value("verdict", nlohmann::json())), cell_at(c, "created_at")});
+    table.add_row(
+        {cell_at(c, "id"), cell_at(c, "name"), cell_at(c, "experiment_id"), cell_at(c, "status"),
+         std::to_string(p.value("simulations_done", 0LL)) + "/" + std::to_string(p.value("simulations_total", 0LL)),
+         verdict_text(c.value("verdict", nlohmann::json())), cell_at(c, "created_at")});
   }
   table.print(ctx.out);
   note_more_pages(ctx, page, "calibrations");

@@ -10,8 +10,8 @@
 namespace scree::client {
 
 struct Context {
-  std::string server_url;  // --server, SCREE_SERVER or http://127.0.0.1:8080
-  std::string api_key;     // SCREE_API_KEY; empty for none
+  std::string server_url;      // --server, SCREE_SERVER or http://127.0.0.1:8080
+  std::string api_key;         // SCREE_API_KEY; empty for none
   TransportOptions transport;  // --timeout, --ca-file (SCREE_CA_FILE), --insecure
   bool json = false;           // --json: machine-readable output on stdout
   std::ostream& out;
@@ -40,12 +40,12 @@ int cmd_cancel(const Context& ctx, const std::vector<std::string>& words);
 int cmd_wait(const Context& ctx, const std::vector<std::string>& words);
 int cmd_result(const Context& ctx, const std::vector<std::string>& words);  // commands/results.cpp
 int cmd_runout(const Context& ctx, const std::vector<std::string>& words);
-int cmd_plot(const Context& ctx, const std::vector<std::string>& words);    // commands/plot.cpp
+int cmd_plot(const Context& ctx, const std::vector<std::string>& words);            // commands/plot.cpp
 int cmd_experiment_add(const Context& ctx, const std::vector<std::string>& words);  // commands/experiments.cpp
 int cmd_experiment_list(const Context& ctx, const std::vector<std::string>& words);
 int cmd_experiment_show(const Context& ctx, const std::vector<std::string>& words);
 int cmd_compare(const Context& ctx, const std::vector<std::string>& words);
-int cmd_validate(const Context& ctx, const std::vector<std::string>& words);  // commands/validate.cpp
+int cmd_validate(const Context& ctx, const std::vector<std::string>& words);   // commands/validate.cpp
 int cmd_calibrate(const Context& ctx, const std::vector<std::string>& words);  // commands/calibrations.cpp
 int cmd_calibration_status(const Context& ctx, const std::vector<std::string>& words);
 int cmd_calibration_list(const Context& ctx, const std::vector<std::string>& words);
@@ -54,8 +54,8 @@ int cmd_calibration_wait(const Context& ctx, const std::vector<std::string>& wor
 int cmd_calibration_report(const Context& ctx, const std::vector<std::string>& words);
 
 // Shared helpers (commands/common.cpp).
-std::string read_text_file(const std::string& path);  // throws UsageError when unreadable
-std::string job_id_arg(const std::string& text);      // a positive integer; UsageError otherwise
+std::string read_text_file(const std::string& path);                     // throws UsageError when unreadable
+std::string job_id_arg(const std::string& text);                         // a positive integer; UsageError otherwise
 void write_text_file(const std::string& path, const std::string& text);  // throws CliError
 // Appends "?key=value" (or "&key=value") to a request target's query, the value percent-encoded.
 void add_query(std::string& query, const std::string& key, const std::string& value);

@@ -52,7 +52,8 @@ int cmd_experiment_list(const Context& ctx, const std::vector<std::string>& word
   }
   Table table({"ID", "NAME", "LAB", "DATE", "RUNOUT_M"});
   for (const auto& e : page.value("items", nlohmann::json::array()))
-    table.add_row({cell_at(e, "id"), cell_at(e, "name"), cell_at(e, "lab"), cell_at(e, "date"), cell_at(e, "runout_m", 4)});
+    table.add_row(
+        {cell_at(e, "id"), cell_at(e, "name"), cell_at(e, "lab"), cell_at(e, "date"), cell_at(e, "runout_m", 4)});
   table.print(ctx.out);
   return exit_ok;
 }

@@ -35,8 +35,8 @@ std::string progress_bar(double fraction, int width) {
   return out + "]";
 }
 
-std::optional<nlohmann::json> follow_until_final(const Context& ctx, const HttpClient& client,
-                                                 const FollowedWork& work, const WaitOptions& options) {
+std::optional<nlohmann::json> follow_until_final(const Context& ctx, const HttpClient& client, const FollowedWork& work,
+                                                 const WaitOptions& options) {
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   const InterruptGuard guard;
   std::string last_line;

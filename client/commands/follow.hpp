@@ -18,7 +18,7 @@ struct WaitOptions {
 };
 
 struct FollowedWork {
-  std::string kind;            // "job", "calibration": how messages name it
+  std::string kind;  // "job", "calibration": how messages name it
   std::string id;
   std::string resource;        // "/v1/jobs/7": polled with GET, cancelled with DELETE
   std::string again_commands;  // "scree wait 7, scree cancel 7": shown when left running
@@ -27,8 +27,8 @@ struct FollowedWork {
 };
 
 // The work's final document; nullopt when Ctrl-C left it running (the caller exits 130).
-std::optional<nlohmann::json> follow_until_final(const Context& ctx, const HttpClient& client,
-                                                 const FollowedWork& work, const WaitOptions& options);
+std::optional<nlohmann::json> follow_until_final(const Context& ctx, const HttpClient& client, const FollowedWork& work,
+                                                 const WaitOptions& options);
 
 // "[#####.....]": `fraction` (0..1) of `width` cells filled.
 std::string progress_bar(double fraction, int width);

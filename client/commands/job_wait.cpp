@@ -88,10 +88,13 @@ std::string progress_text(const nlohmann::json& job) {
 
 int wait_and_report(const Context& ctx, const std::string& id, const WaitOptions& options) {
   const HttpClient client = ctx.client();
-  const FollowedWork work{"job", id, "/v1/jobs/" + id, "scree wait " + id + ", scree cancel " + id, progress_text,
-                          [](const nlohmann::json& job) {
-                            return job.value("progress", nlohmann::json::object()).value("fraction", 0.0);
-                          }};
+  const FollowedWork work{
+      "job",
+      id,
+      "/v1/jobs/" + id,
+      "scree wait " + id + ", scree cancel " + id,
+      progress_text,
+      [](const nlohmann::json& job) { return job.value("progress", nlohmann::json::object()).value("fraction", 0.0); }};
   const std::optional<nlohmann::json> job = follow_until_final(ctx, client, work, options);
   if (!job) return 130;
   print_summary(ctx, client, *job);

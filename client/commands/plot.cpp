@@ -17,8 +17,8 @@ namespace {
 // "all" first, then every species with a cumulative curve in the result.
 std::vector<std::string> curve_keys(const nlohmann::json& result) {
   std::vector<std::string> keys = {"all"};
-  const nlohmann::json cum = result.value("deposit", nlohmann::json::object()).value("cumulative_percent",
-                                                                                        nlohmann::json::object());
+  const nlohmann::json cum =
+      result.value("deposit", nlohmann::json::object()).value("cumulative_percent", nlohmann::json::object());
   for (const auto& [key, value] : cum.items())
     if (key != "all") keys.push_back(key);
   return keys;
@@ -29,13 +29,15 @@ svg::Figure plot_figure(const nlohmann::json& result, const std::vector<report::
   const std::vector<report::ResultCase> cases = report::make_cases({result});
   svg::Figure figure;
   figure.title = "Job " + job_id + ": " + cases.front().label;
-  figure.description = "Deposit cumulative mass curves, mean kinetic energy, coordination number and "
-                       "degree of segregation of job " + job_id + ".";
+  figure.description =
+      "Deposit cumulative mass curves, mean kinetic energy, coordination number and "
+      "degree of segregation of job " +
+      job_id + ".";
   figure.id_prefix = "job" + job_id;
   figure.columns = 3;
-  for (svg::Figure part : {report::cumulative_mass_figure(cases, curve_keys(result), measured, ""),
-                           report::kinetic_energy_figure(cases), report::coordination_figure(cases),
-                           report::segregation_figure(cases)})
+  for (svg::Figure part :
+       {report::cumulative_mass_figure(cases, curve_keys(result), measured, ""), report::kinetic_energy_figure(cases),
+        report::coordination_figure(cases), report::segregation_figure(cases)})
     for (svg::Panel& panel : part.panels) figure.panels.push_back(std::move(panel));
   return figure;
 }

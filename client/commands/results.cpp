@@ -90,9 +90,13 @@ int cmd_runout(const Context& ctx, const std::vector<std::string>& words) {
   const Args args(words, {{"name", "tag", "species", "min-fraction", "max-fraction", "sort", "limit"}, {}});
   expect_positionals(args.positionals(), 0, "");
   std::string query;
-  const std::vector<std::pair<std::string, std::string>> keys = {
-      {"name", "name"}, {"tag", "tag"}, {"species", "species"}, {"min-fraction", "min_fraction"},
-      {"max-fraction", "max_fraction"}, {"sort", "sort"}, {"limit", "limit"}};
+  const std::vector<std::pair<std::string, std::string>> keys = {{"name", "name"},
+                                                                 {"tag", "tag"},
+                                                                 {"species", "species"},
+                                                                 {"min-fraction", "min_fraction"},
+                                                                 {"max-fraction", "max_fraction"},
+                                                                 {"sort", "sort"},
+                                                                 {"limit", "limit"}};
   for (const auto& [option, param] : keys)
     if (const auto v = args.value(option)) add_query(query, param, *v);
   const nlohmann::json page = ctx.client().get_json("/v1/runout" + query);
@@ -111,7 +115,8 @@ int cmd_runout(const Context& ctx, const std::vector<std::string>& words) {
   Table table(header);
   for (const auto& item : page.value("items", nlohmann::json::array())) {
     std::vector<std::string> row = {cell_at(item, "job_id"), cell_at(item, "name"), cell_at(item, "tags")};
-    if (with_species) row.push_back(cell_at(item.value("species_mass_fraction", nlohmann::json::object()), *args.value("species"), 3));
+    if (with_species)
+      row.push_back(cell_at(item.value("species_mass_fraction", nlohmann::json::object()), *args.value("species"), 3));
     for (const char* k : {"front_x_m", "x95_m", "x99_m"}) row.push_back(cell_at(item, k, 4));
     row.push_back(cell_at(item, "finished_at"));
     table.add_row(row);

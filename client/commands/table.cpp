@@ -13,14 +13,16 @@ const std::vector<Command>& command_table() {
        "lines otherwise) and prints the runout summary; exit 4 when it fails or is cancelled. Ctrl-C\n"
        "while waiting leaves the job running unless --cancel-on-interrupt is given.\n",
        cmd_submit},
-      {"status", "show one job", "usage: scree status ID\n\nShows a job's status and progress; exit 4 when it failed or was cancelled.\n",
+      {"status", "show one job",
+       "usage: scree status ID\n\nShows a job's status and progress; exit 4 when it failed or was cancelled.\n",
        cmd_status},
       {"list", "list jobs, newest first",
        "usage: scree list [--status queued|running|succeeded|failed|cancelled] [--name N] [--tag T] [--limit K]\n",
        cmd_list},
       {"cancel", "cancel a queued or running job", "usage: scree cancel ID\n", cmd_cancel},
       {"wait", "wait for a job to end",
-       "usage: scree wait ID [--cancel-on-interrupt]\n\nFollows the job like submit --wait; exit 0 when it succeeded, 4 when it failed or was\n"
+       "usage: scree wait ID [--cancel-on-interrupt]\n\nFollows the job like submit --wait; exit 0 when it succeeded, "
+       "4 when it failed or was\n"
        "cancelled.\n",
        cmd_wait},
       {"result", "fetch a job's result",
@@ -39,13 +41,14 @@ const std::vector<Command>& command_table() {
        "Cumulative mass along x (all grains and each species; measured curves of experiment EID\n"
        "overlaid), ⟨E_k⟩(t) on a log axis, Z(t) and α(t). The PNG is the same plot at twice the size.\n",
        cmd_plot},
-      {"experiment add", "store a measured experiment", "usage: scree experiment add FILE.json\n\nPrints the new experiment's id.\n",
-       cmd_experiment_add},
+      {"experiment add", "store a measured experiment",
+       "usage: scree experiment add FILE.json\n\nPrints the new experiment's id.\n", cmd_experiment_add},
       {"experiment list", "list stored experiments", "usage: scree experiment list [--lab L] [--limit K]\n",
        cmd_experiment_list},
       {"experiment show", "show one experiment", "usage: scree experiment show ID\n", cmd_experiment_show},
       {"compare", "gap between a job's deposit and a measured one",
-       "usage: scree compare JOB_ID EXPERIMENT_ID\n\nRMSE (%) and L1 distance (m) per cumulative curve, and the runout error.\n",
+       "usage: scree compare JOB_ID EXPERIMENT_ID\n\nRMSE (%) and L1 distance (m) per cumulative curve, and the runout "
+       "error.\n",
        cmd_compare},
       {"calibrate", "find the gap to an experiment, name the missing effect, calibrate it (on the server)",
        "usage: scree calibrate EXPERIMENT --base JOB.json [--candidates a,b,...] [--seeds N] [--name N]\n"
@@ -75,7 +78,8 @@ const std::vector<Command>& command_table() {
        "and --out the SVG figures are written next to FILE.\n",
        cmd_calibration_report},
       {"validate", "check a job spec offline (the server's messages)",
-       "usage: scree validate JOB.json\n\nExit 0 when valid; 2 with one 'pointer: message' line per problem otherwise.\n",
+       "usage: scree validate JOB.json\n\nExit 0 when valid; 2 with one 'pointer: message' line per problem "
+       "otherwise.\n",
        cmd_validate},
   };
   return table;

@@ -20,8 +20,8 @@ int cmd_validate(const Context& ctx, const std::vector<std::string>& words) {
   } else if (parsed.errors.empty()) {
     ctx.out << path << ": valid job spec \"" << parsed.spec->name << "\"\n";
   } else {
-    ctx.err << path << ": invalid job spec (" << parsed.errors.size() << (parsed.errors.size() == 1 ? " error" : " errors")
-            << ")\n";
+    ctx.err << path << ": invalid job spec (" << parsed.errors.size()
+            << (parsed.errors.size() == 1 ? " error" : " errors") << ")\n";
     for (const FieldError& e : parsed.errors)
       ctx.err << "  " << (e.pointer.empty() ? std::string("(document)") : e.pointer) << ": " << e.message << "\n";
   }

@@ -55,7 +55,9 @@ SurfaceFit CalibrationRun::fit_on_design(const std::vector<const Candidate*>& va
       std::vector<double> u(d);
       JobSpec s = start;
       for (std::size_t k = 0; k < d; ++k) {
-        u[k] = levels[k] > 1 ? lo[k] + (hi[k] - lo[k]) * static_cast<double>(index[k]) / static_cast<double>(levels[k] - 1) : lo[k];
+        u[k] = levels[k] > 1
+                   ? lo[k] + (hi[k] - lo[k]) * static_cast<double>(index[k]) / static_cast<double>(levels[k] - 1)
+                   : lo[k];
         vars[k]->set(s, base_, u[k]);
       }
       design.push_back(u);
@@ -78,8 +80,10 @@ SurfaceFit CalibrationRun::fit_on_design(const std::vector<const Candidate*>& va
     const bool lower_edge = std::abs(fit.optimum[0] - lo[0]) < 1e-12 * std::max(1.0, std::abs(lo[0]));
     if (pass == 0 && fit.at_edge && ((upper_edge && hi[0] < c0.max_value) || (lower_edge && lo[0] > c0.min_value))) {
       const double width = hi[0] - lo[0];
-      if (upper_edge) hi[0] = std::min(c0.max_value, hi[0] + width);
-      else lo[0] = std::max(c0.min_value, lo[0] - width);
+      if (upper_edge)
+        hi[0] = std::min(c0.max_value, hi[0] + width);
+      else
+        lo[0] = std::max(c0.min_value, lo[0] - width);
       continue;
     }
     break;
@@ -150,9 +154,14 @@ void CalibrationRun::calibrate_effects(const std::vector<const Candidate*>& effe
   const SurfaceFit fit = fit_on_design(design_vars, lo, hi, levels, base_, interval_delta);
   for (std::size_t k = 0; k < design_vars.size() && k < fit.optimum.size(); ++k) {
     design_vars[k]->set(out_spec, base_, fit.optimum[k]);
-    CalibratedParameter cp{design_vars[k]->id, design_vars[k]->unit, k < vars.size() ? "effect" : "existing",
-                           k < vars.size() ? vars[k]->base_value : similar->base_value, fit.optimum[k], std::nullopt,
-                           std::nullopt, fit.at_edge && k == 0};
+    CalibratedParameter cp{design_vars[k]->id,
+                           design_vars[k]->unit,
+                           k < vars.size() ? "effect" : "existing",
+                           k < vars.size() ? vars[k]->base_value : similar->base_value,
+                           fit.optimum[k],
+                           std::nullopt,
+                           std::nullopt,
+                           fit.at_edge && k == 0};
     if (k == 0) {
       cp.interval_lo = fit.interval_lo;
       cp.interval_hi = fit.interval_hi;
@@ -207,7 +216,8 @@ double CalibrationRun::refine_existing(std::size_t k, double change, JobSpec& sp
   const SurfaceFit fit = fit_on_design({&c}, lo, hi, {options_.design_levels}, spec, chi2_quantile(1.0, options_.level),
                                        static_cast<std::size_t>(n_) - 1);
   c.set(spec, base_, fit.optimum[0]);
-  auto cp = std::find_if(rep_.calibrated.begin(), rep_.calibrated.end(), [&](const CalibratedParameter& p) { return p.id == c.id; });
+  auto cp = std::find_if(rep_.calibrated.begin(), rep_.calibrated.end(),
+                         [&](const CalibratedParameter& p) { return p.id == c.id; });
   if (cp == rep_.calibrated.end()) {
     rep_.calibrated.push_back({c.id, c.unit, "existing", v0, fit.optimum[0], std::nullopt, std::nullopt, false});
     cp = rep_.calibrated.end() - 1;
@@ -255,7 +265,8 @@ void CalibrationRun::refit_unexplained_gap() {
       best = std::abs(proj) / std::sqrt(norm2);
       top = k;
       const Candidate& c = *existing_[k].candidate;
-      top_change = std::clamp(proj / norm2, c.min_value - existing_[k].base_value, c.max_value - existing_[k].base_value);
+      top_change =
+          std::clamp(proj / norm2, c.min_value - existing_[k].base_value, c.max_value - existing_[k].base_value);
     }
   }
   if (best > 0.0) {
@@ -273,7 +284,8 @@ void CalibrationRun::refit_unexplained_gap() {
 // model or the library closes the gap.
 void CalibrationRun::revisit_refuted_drift(Validation& v) {
   const double refute = v.refute;
-  const CandidateScore* top = !sel_.singles.empty() && sel_.singles.front().admissible ? &sel_.singles.front() : nullptr;
+  const CandidateScore* top =
+      !sel_.singles.empty() && sel_.singles.front().admissible ? &sel_.singles.front() : nullptr;
   std::optional<Validation> vc;
   JobSpec candidate_spec = base_;
   std::vector<CalibratedParameter> candidate_params;
@@ -304,7 +316,8 @@ void CalibrationRun::revisit_refuted_drift(Validation& v) {
     std::size_t most = 0;
     double most_sigma = -1.0;
     for (std::size_t k = 0; k < existing_.size(); ++k) {
-      const double sigma = std::abs(sel_.existing_fit.change[static_cast<Eigen::Index>(k)]) * existing_[k].whitened.norm();
+      const double sigma =
+          std::abs(sel_.existing_fit.change[static_cast<Eigen::Index>(k)]) * existing_[k].whitened.norm();
       if (sigma > most_sigma) {
         most_sigma = sigma;
         most = k;
@@ -318,8 +331,8 @@ void CalibrationRun::revisit_refuted_drift(Validation& v) {
   }
   if (vr && vr->chi2 <= vr->refute) {
     rep_.reason = "the linearly re-tuned existing parameters did not validate; re-fitting " + refit_id +
-                  " on the simulator's own response does (chi2 " + std::to_string(vr->chi2) + " <= " +
-                  std::to_string(vr->refute) + ")";
+                  " on the simulator's own response does (chi2 " + std::to_string(vr->chi2) +
+                  " <= " + std::to_string(vr->refute) + ")";
     v = *vr;
   } else {
     rep_.kind = VerdictKind::unexplained;

@@ -36,9 +36,9 @@ class CalibrationRun {
   CalibrationRun(const MeasuredExperiment& experiment, const JobSpec& base_in, const BatchSimulator& simulator,
                  const WorkflowOptions& options, std::vector<Candidate> library);
 
-  void measure_signatures();  // step 4
-  void screen();              // steps 3 and 5
-  void calibrate();           // step 6
+  void measure_signatures();    // step 4
+  void screen();                // steps 3 and 5
+  void calibrate();             // step 6
   void validate_and_resolve();  // step 7
   void predict_holdouts(const std::vector<HoldOut>& holdouts);
 
@@ -50,7 +50,7 @@ class CalibrationRun {
     double base_value = 0.0;
     Eigen::VectorXd signature;  // raw, per unit
     Eigen::VectorXd whitened;
-    Bounds1 bounds;             // of the change from base_value
+    Bounds1 bounds;  // of the change from base_value
   };
   struct Validation {
     std::vector<DepositCurves> runs;

@@ -37,7 +37,9 @@ ObservableLayout layout_for(const MeasuredExperiment& e, const JobSpec& base) {
 Eigen::VectorXd default_sigma(const ObservableLayout& l, const DefaultNoise& d) {
   Eigen::VectorXd s(static_cast<Eigen::Index>(l.size()));
   for (std::size_t i = 0; i < l.size(); ++i)
-    s[static_cast<Eigen::Index>(i)] = l.names[i] == "runout_m" ? d.runout_m : l.units[i] == "%" ? d.tail_percent : d.quantile_m;
+    s[static_cast<Eigen::Index>(i)] = l.names[i] == "runout_m" ? d.runout_m
+                                      : l.units[i] == "%"      ? d.tail_percent
+                                                               : d.quantile_m;
   return s;
 }
 
@@ -59,12 +61,14 @@ Eigen::MatrixXd observe_repeats(const ObservableLayout& layout, const MeasuredEx
 
 Eigen::MatrixXd observe_all(const ObservableLayout& layout, const std::vector<DepositCurves>& runs) {
   Eigen::MatrixXd y(static_cast<Eigen::Index>(runs.size()), static_cast<Eigen::Index>(layout.size()));
-  for (std::size_t k = 0; k < runs.size(); ++k) y.row(static_cast<Eigen::Index>(k)) = observe(layout, runs[k]).transpose();
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    y.row(static_cast<Eigen::Index>(k)) = observe(layout, runs[k]).transpose();
   return y;
 }
 
-CalibrationRun::CalibrationRun(const MeasuredExperiment& experiment, const JobSpec& base_in, const BatchSimulator& simulator,
-                               const WorkflowOptions& options, std::vector<Candidate> library)
+CalibrationRun::CalibrationRun(const MeasuredExperiment& experiment, const JobSpec& base_in,
+                               const BatchSimulator& simulator, const WorkflowOptions& options,
+                               std::vector<Candidate> library)
     : experiment_(experiment),
       options_(options),
       library_(std::move(library)),
@@ -117,7 +121,8 @@ void CalibrationRun::measure_signatures() {
     for (double m : options_.probe_multiples) {
       const double v = std::clamp(v0 + direction * m * c.probe_step, c.min_value, c.max_value);
       const double change = v - v0;
-      if (change == 0.0 || std::find(probe_changes[k].begin(), probe_changes[k].end(), change) != probe_changes[k].end())
+      if (change == 0.0 ||
+          std::find(probe_changes[k].begin(), probe_changes[k].end(), change) != probe_changes[k].end())
         continue;
       probe_changes[k].push_back(change);
       JobSpec s = base_;
@@ -165,7 +170,8 @@ NullCalibration CalibrationRun::calibrated_null() const {
   // the raw signatures per unit: each replicate whitens them with its own C.
   NullModelInput null_in;
   null_in.existing.resize(n_, static_cast<Eigen::Index>(existing_.size()));
-  for (std::size_t k = 0; k < existing_.size(); ++k) null_in.existing.col(static_cast<Eigen::Index>(k)) = existing_[k].signature;
+  for (std::size_t k = 0; k < existing_.size(); ++k)
+    null_in.existing.col(static_cast<Eigen::Index>(k)) = existing_[k].signature;
   null_in.candidates.resize(n_, static_cast<Eigen::Index>(missing_.size()));
   for (std::size_t k = 0; k < missing_.size(); ++k) {
     null_in.candidates.col(static_cast<Eigen::Index>(k)) = missing_[k].signature;

@@ -14,11 +14,11 @@
 namespace scree::calibrate {
 
 struct Candidate {
-  std::string id;           // e.g. "rolling_resistance"
-  std::string description;  // what it is and which spec fields it sets
-  std::string unit;         // of its parameter ("" = dimensionless)
+  std::string id;                   // e.g. "rolling_resistance"
+  std::string description;          // what it is and which spec fields it sets
+  std::string unit;                 // of its parameter ("" = dimensionless)
   std::optional<double> off_value;  // value that switches the effect off; none: always existing
-  double min_value = 0.0;   // physical range
+  double min_value = 0.0;           // physical range
   double max_value = 1.0;
   double probe_step = 0.1;  // parameter step of the paired signature simulations
   // The parameter's value in `spec` (effective: e.g. 0 for a rolling friction the rolling model

@@ -74,20 +74,25 @@ ExperimentParse parse_experiment(const nlohmann::json& doc) {
   MeasuredExperiment e;
   e.name = "experiment";
   if (const auto name = doc.find("name"); name != doc.end()) {
-    if (name->is_string()) e.name = name->get<std::string>();
-    else result.errors.push_back({"/name", "must be a string"});
+    if (name->is_string())
+      e.name = name->get<std::string>();
+    else
+      result.errors.push_back({"/name", "must be a string"});
   }
   const auto deposit = doc.find("deposit");
   auto d = parse_deposit(deposit == doc.end() ? nullptr : &*deposit, "/deposit", result.errors);
   const auto runout = doc.find("runout_m");
-  if (runout == doc.end() || !finite_number(*runout)) result.errors.push_back({"/runout_m", "must be a finite number (m)"});
-  else e.runout_m = runout->get<double>();
+  if (runout == doc.end() || !finite_number(*runout))
+    result.errors.push_back({"/runout_m", "must be a finite number (m)"});
+  else
+    e.runout_m = runout->get<double>();
   if (const auto reps = doc.find("repeats"); reps != doc.end()) {
     if (!reps->is_array()) {
       result.errors.push_back({"/repeats", "must be an array of deposits"});
     } else {
       for (std::size_t k = 0; k < reps->size(); ++k)
-        if (auto r = parse_deposit(&(*reps)[k], "/repeats/" + std::to_string(k), result.errors)) e.repeats.push_back(*r);
+        if (auto r = parse_deposit(&(*reps)[k], "/repeats/" + std::to_string(k), result.errors))
+          e.repeats.push_back(*r);
     }
   }
   if (!result.errors.empty() || !d) return result;

@@ -22,7 +22,7 @@ struct SeedStat {
 };
 
 struct GapMetrics {
-  std::map<std::string, SeedStat> w1_m;          // "all" and species
+  std::map<std::string, SeedStat> w1_m;  // "all" and species
   std::map<std::string, SeedStat> rmse_percent;
   SeedStat runout_error_m;
 };

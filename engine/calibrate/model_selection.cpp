@@ -9,16 +9,22 @@ namespace scree::calibrate {
 
 std::string to_string(VerdictKind kind) {
   switch (kind) {
-    case VerdictKind::named: return "named";
-    case VerdictKind::ambiguous: return "ambiguous";
-    case VerdictKind::unexplained: return "unexplained";
-    case VerdictKind::no_discrepancy: return "no_discrepancy";
-    case VerdictKind::calibration_drift: return "calibration_drift";
+    case VerdictKind::named:
+      return "named";
+    case VerdictKind::ambiguous:
+      return "ambiguous";
+    case VerdictKind::unexplained:
+      return "unexplained";
+    case VerdictKind::no_discrepancy:
+      return "no_discrepancy";
+    case VerdictKind::calibration_drift:
+      return "calibration_drift";
   }
   return "unexplained";
 }
 
-LinearFit bounded_least_squares(const Eigen::MatrixXd& x, const Eigen::VectorXd& z, const std::vector<Bounds1>& bounds) {
+LinearFit bounded_least_squares(const Eigen::MatrixXd& x, const Eigen::VectorXd& z,
+                                const std::vector<Bounds1>& bounds) {
   const Eigen::Index p = x.cols();
   LinearFit fit;
   fit.change = Eigen::VectorXd::Zero(p);
@@ -80,8 +86,10 @@ namespace {
 // The pchip end slope: the three-point formula, kept shape-preserving (Moler 2004, pchip.m).
 double pchip_end_slope(double h0, double h1, double del0, double del1) {
   double d = ((2.0 * h0 + h1) * del0 - h0 * del1) / (h0 + h1);
-  if (d * del0 <= 0.0) d = 0.0;
-  else if (del0 * del1 <= 0.0 && std::abs(d) > std::abs(3.0 * del0)) d = 3.0 * del0;
+  if (d * del0 <= 0.0)
+    d = 0.0;
+  else if (del0 * del1 <= 0.0 && std::abs(d) > std::abs(3.0 * del0))
+    d = 3.0 * del0;
   return d;
 }
 
@@ -145,8 +153,8 @@ ExistingRefit refit_existing(const SelectionInput& in, const Eigen::VectorXd& z)
 // simulation (its critical values) or taken from the chi-square distribution.
 struct SelectionScale {
   double n = 0.0, log_n = 0.0;
-  double p_e = 0.0;    // existing parameters
-  std::size_t m = 0;   // candidates
+  double p_e = 0.0;   // existing parameters
+  std::size_t m = 0;  // candidates
   bool calibrated = false;
 };
 
@@ -239,8 +247,9 @@ void score_pairs(const SelectionInput& in, const SelectionScale& k, Selection& s
       }
       ps.bic = ps.chi2 + (k.p_e + 2) * k.log_n;
       auto inside = [](double x, const Bounds1& b) { return x > b.lo && x < b.hi && x != 0.0; };
-      ps.admissible = inside(ps.change_first, in.candidate_bounds[a]) && inside(ps.change_second, in.candidate_bounds[c]) &&
-                      s.singles[a].signature_norm > 0 && s.singles[c].signature_norm > 0;
+      ps.admissible = inside(ps.change_first, in.candidate_bounds[a]) &&
+                      inside(ps.change_second, in.candidate_bounds[c]) && s.singles[a].signature_norm > 0 &&
+                      s.singles[c].signature_norm > 0;
       const double pair_critical =
           k.calibrated ? in.null.pair_critical(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c)) : fit_pair;
       ps.fits = ps.admissible && ps.chi2 <= pair_critical;
@@ -253,8 +262,8 @@ void score_pairs(const SelectionInput& in, const SelectionScale& k, Selection& s
 void decide_verdict(const SelectionInput& in, Selection& s) {
   if (!s.gap) {
     s.kind = VerdictKind::no_discrepancy;
-    s.reason = "the residual is within the noise (chi2 " + std::to_string(s.chi2_baseline) + " <= " +
-               std::to_string(s.chi2_gap_critical) + ")";
+    s.reason = "the residual is within the noise (chi2 " + std::to_string(s.chi2_baseline) +
+               " <= " + std::to_string(s.chi2_gap_critical) + ")";
     return;
   }
   const CandidateScore* best = s.singles.empty() || !s.singles.front().admissible ? nullptr : &s.singles.front();
@@ -266,8 +275,10 @@ void decide_verdict(const SelectionInput& in, Selection& s) {
   s.beyond = best && s.beyond_drop > s.beyond_critical;
   if (s.existing_fits && !s.beyond) {
     s.kind = VerdictKind::calibration_drift;
-    s.reason = "re-fitting the existing parameters closes the gap; no candidate improves the fit significantly "
-               "(chi2 drop " + std::to_string(s.beyond_drop) + " <= " + std::to_string(s.beyond_critical) + ")";
+    s.reason =
+        "re-fitting the existing parameters closes the gap; no candidate improves the fit significantly "
+        "(chi2 drop " +
+        std::to_string(s.beyond_drop) + " <= " + std::to_string(s.beyond_critical) + ")";
     return;
   }
   // A pair is preferred only with strong evidence over the best single effect (parsimony: a
@@ -312,8 +323,8 @@ void decide_verdict(const SelectionInput& in, Selection& s) {
   s.kind = VerdictKind::unexplained;
   s.reason = best && best->fits
                  ? "the re-tuned existing parameters do not fit within the noise and the best candidate, which does, "
-                   "does not improve on them significantly (chi2 drop " + std::to_string(s.beyond_drop) + " <= " +
-                       std::to_string(s.beyond_critical) + ")"
+                   "does not improve on them significantly (chi2 drop " +
+                       std::to_string(s.beyond_drop) + " <= " + std::to_string(s.beyond_critical) + ")"
                  : "no candidate (or pair) with an admissible value fits the gap within the noise";
 }
 

@@ -38,7 +38,7 @@ struct Bounds1 {
 struct LinearFit {
   Eigen::VectorXd change;  // fitted parameter changes b, one per column
   double chi2 = 0.0;
-  bool clamped = false;    // a bound was active: the unconstrained optimum is inadmissible
+  bool clamped = false;  // a bound was active: the unconstrained optimum is inadmissible
 };
 
 // min |z - X b|^2 with lo <= b <= hi (X may have zero columns).
@@ -59,33 +59,33 @@ struct CandidateResponse {
 
   Eigen::VectorXd at(double change) const;  // through (0, 0); held beyond the probed range
   Eigen::VectorXd slope() const { return deltas.front() / changes.front(); }
-  double lowest() const;   // the probed range, 0 included
+  double lowest() const;  // the probed range, 0 included
   double highest() const;
 };
 
 struct SelectionInput {
-  Eigen::VectorXd z;                      // whitened residual
-  Eigen::MatrixXd existing;               // n x p_e whitened existing signatures
-  std::vector<Bounds1> existing_bounds;   // p_e
+  Eigen::VectorXd z;                     // whitened residual
+  Eigen::MatrixXd existing;              // n x p_e whitened existing signatures
+  std::vector<Bounds1> existing_bounds;  // p_e
   std::vector<CandidateResponse> candidates;
   std::vector<Bounds1> candidate_bounds;
-  double level = 0.95;                    // of the gap and fit-within-noise tests
-  double strong_bic = 6.0;                // Kass & Raftery "strong"
-  double near_bic = 2.0;                  // "not worth more than a bare mention"
-  double parallel_cosine = 0.9;           // near-parallel signatures (after removing A_e)
-  int grid_single = 81, grid_pair = 25;   // grid points of the candidates' change searches
-  NullCalibration null;                   // calibrated critical values (replicates 0: chi2 quantiles)
+  double level = 0.95;                   // of the gap and fit-within-noise tests
+  double strong_bic = 6.0;               // Kass & Raftery "strong"
+  double near_bic = 2.0;                 // "not worth more than a bare mention"
+  double parallel_cosine = 0.9;          // near-parallel signatures (after removing A_e)
+  int grid_single = 81, grid_pair = 25;  // grid points of the candidates' change searches
+  NullCalibration null;                  // calibrated critical values (replicates 0: chi2 quantiles)
 };
 
 struct CandidateScore {
   std::size_t index = 0;
-  double chi2 = 0.0;         // existing + this candidate
-  double chi2_drop = 0.0;    // chi2(existing only) - chi2
+  double chi2 = 0.0;       // existing + this candidate
+  double chi2_drop = 0.0;  // chi2(existing only) - chi2
   double bic = 0.0;
-  double change = 0.0;       // fitted parameter change
-  bool admissible = true;    // not clamped at a bound, and the signature is not zero
-  bool fits = false;         // chi2 within the noise (chi2 <= its critical value)
-  double critical = 0.0;     // the level quantile of chi2(existing + this candidate) under the null
+  double change = 0.0;          // fitted parameter change
+  bool admissible = true;       // not clamped at a bound, and the signature is not zero
+  bool fits = false;            // chi2 within the noise (chi2 <= its critical value)
+  double critical = 0.0;        // the level quantile of chi2(existing + this candidate) under the null
   double signature_norm = 0.0;  // |a_c| after removing what A_e explains (whitened, per unit)
 };
 
@@ -101,7 +101,7 @@ std::string to_string(VerdictKind kind);
 
 struct Selection {
   std::size_t observables = 0;
-  double chi2_baseline = 0.0;    // |z|^2
+  double chi2_baseline = 0.0;  // |z|^2
   double chi2_gap_critical = 0.0;
   bool gap = false;
   LinearFit existing_fit;
@@ -116,9 +116,9 @@ struct Selection {
   std::vector<CandidateScore> singles;  // ranked: best BIC first
   std::vector<PairScore> pairs;         // ranked: best BIC first (admissible ones)
   VerdictKind kind = VerdictKind::no_discrepancy;
-  std::vector<std::size_t> effects;     // candidate indices named (or the ambiguous pair)
-  double cosine_of_pair = 0.0;          // ambiguous: |cos| of the two signatures
-  std::string reason;                   // one line, for people
+  std::vector<std::size_t> effects;  // candidate indices named (or the ambiguous pair)
+  double cosine_of_pair = 0.0;       // ambiguous: |cos| of the two signatures
+  std::string reason;                // one line, for people
 };
 
 // |cos| of the angle between u and v after projecting out the columns of `a`.

@@ -51,8 +51,8 @@ namespace {
 
 // C = S_seed (1 + 1/K) + C_repeats + diag(fixed), floored, as one place for make_noise_model and
 // the bootstrap replicates (which must re-estimate C exactly as the workflow does).
-Eigen::MatrixXd assemble_covariance(const Eigen::MatrixXd& seed_cov, std::size_t seeds, const Eigen::MatrixXd& repeat_cov,
-                                    const Eigen::VectorXd& fixed_variance) {
+Eigen::MatrixXd assemble_covariance(const Eigen::MatrixXd& seed_cov, std::size_t seeds,
+                                    const Eigen::MatrixXd& repeat_cov, const Eigen::VectorXd& fixed_variance) {
   Eigen::MatrixXd c = seed_cov * (1.0 + 1.0 / static_cast<double>(seeds));
   if (repeat_cov.size() > 0) c += repeat_cov;
   c.diagonal() += fixed_variance;
@@ -201,7 +201,9 @@ NullCalibration calibrate_null(const NoiseModel& noise, const NullModelInput& in
   const auto m = static_cast<std::size_t>(in.candidates.cols());
   if (in.replicates == 0 || k_seeds < 2 || n == 0) return out;
   NullReplicates draws(noise, in.seed * 0x2545f4914f6cdd1dULL + 77);
-  auto allowed = [&](std::size_t c, double b) { return (b > 0.0 && in.candidate_hi[c] > 0.0) || (b < 0.0 && in.candidate_lo[c] < 0.0); };
+  auto allowed = [&](std::size_t c, double b) {
+    return (b > 0.0 && in.candidate_hi[c] > 0.0) || (b < 0.0 && in.candidate_lo[c] < 0.0);
+  };
 
   const std::size_t b_total = in.replicates;
   std::vector<double> t0(b_total), te(b_total), tmax(b_total);
@@ -266,19 +268,20 @@ NullCalibration calibrate_null(const NoiseModel& noise, const NullModelInput& in
     out.single_critical.push_back(upper_quantile(tsingle[c], in.level));
     out.interval_delta.push_back(upper_quantile(dtwo[c], in.level));
     for (std::size_t d = c + 1; d < m; ++d)
-      out.pair_critical(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(d)) = upper_quantile(tpair[c * m + d], in.level);
+      out.pair_critical(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(d)) =
+          upper_quantile(tpair[c * m + d], in.level);
   }
   return out;
 }
 
 double normal_quantile(double p) {
   // P. J. Acklam (2003), "An algorithm for computing the inverse normal cumulative distribution".
-  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
-                                 1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
+                                 1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
   static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
                                  6.680131188771972e+01, -1.328068155288572e+01};
   static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                                 -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+                                 -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
   static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
                                  3.754408661907416e+00};
   const double lo = 0.02425;

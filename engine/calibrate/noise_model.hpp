@@ -30,8 +30,8 @@ struct NoiseModel {
   Eigen::MatrixXd cholesky_l;  // lower factor of C
   double shrinkage = 0.0;      // lambda* applied to the seed covariance
   std::size_t seeds = 0;
-  std::size_t repeats = 0;     // measured repeats used (0: the default measurement noise)
-  std::string source;          // "seeds+repeats" or "seeds+default"
+  std::size_t repeats = 0;  // measured repeats used (0: the default measurement noise)
+  std::string source;       // "seeds+repeats" or "seeds+default"
 
   Eigen::VectorXd whiten(const Eigen::VectorXd& r) const;
   Eigen::MatrixXd whiten(const Eigen::MatrixXd& columns) const;
@@ -52,9 +52,9 @@ NoiseModel make_noise_model(const Eigen::MatrixXd& baseline, const Eigen::Matrix
 // of F(1, 5) rather than chi^2_1 — the heavy tail of Hotelling's T^2 (Hotelling 1931, Ann. Math.
 // Stat. 2:360; (K - n)/(n (K - 1)) T^2 ~ F(n, K - n) needs K > n, here n = 17 > K, and the
 // shrinkage and the known measurement part have no closed form). The chi^2 quantile is then
-// anti-conservative: on 100 no-effect stand-in trials it rejected 12 (docs/calibration.md). The null is calibrated instead by a parametric bootstrap of the noise model
-// (Efron & Tibshirani 1993, An Introduction to the Bootstrap, ch. 16; Davison & Hinkley 1997,
-// Bootstrap Methods and their Application, sec. 4.2): the fitted model (S_seed, the repeat
+// anti-conservative: on 100 no-effect stand-in trials it rejected 12 (docs/calibration.md). The null is calibrated
+// instead by a parametric bootstrap of the noise model (Efron & Tibshirani 1993, An Introduction to the Bootstrap, ch.
+// 16; Davison & Hinkley 1997, Bootstrap Methods and their Application, sec. 4.2): the fitted model (S_seed, the repeat
 // covariance, the fixed variances) is taken as the truth; each replicate draws K seed vectors,
 // R repeats and one measured vector, re-estimates C exactly as make_noise_model does (shrinkage
 // included), whitens, and evaluates every statistic the decision uses with the model linearised
@@ -71,27 +71,27 @@ NoiseModel make_noise_model(const Eigen::MatrixXd& baseline, const Eigen::Matrix
 // The level quantiles of these replicates are the critical values. D_c's own quantile (two-sided,
 // 1 degree of freedom) gives the profile interval's Delta chi^2 under the estimated C.
 struct NullModelInput {
-  Eigen::MatrixXd existing;               // n x p_e raw signatures (observable units per unit)
-  Eigen::MatrixXd candidates;             // n x m raw linear signatures of the missing candidates
+  Eigen::MatrixXd existing;                        // n x p_e raw signatures (observable units per unit)
+  Eigen::MatrixXd candidates;                      // n x m raw linear signatures of the missing candidates
   std::vector<double> candidate_lo, candidate_hi;  // allowed change range of each candidate
   double level = 0.95;
-  double refute_level = 0.99;             // of existing_refute_critical
+  double refute_level = 0.99;  // of existing_refute_critical
   std::size_t replicates = 2000;
   std::uint64_t seed = 1;
 };
 
 struct NullCalibration {
-  std::size_t replicates = 0;                // 0: not calibrated (use chi2 quantiles)
+  std::size_t replicates = 0;  // 0: not calibrated (use chi2 quantiles)
   double gap_critical = 0.0;
   double existing_critical = 0.0;
   // The refute_level quantile of the existing-only fit's chi2: a re-tuned spec whose validation
   // exceeds it is refuted as an explanation (strong evidence against, not a 1-in-20 miss).
   double existing_refute_critical = 0.0;
-  std::vector<double> single_critical;       // per candidate
-  Eigen::MatrixXd pair_critical;             // m x m (upper triangle used)
-  double beyond_critical = 0.0;              // family-wise, max over candidates of D_c
-  std::vector<double> interval_delta;        // per candidate: level quantile of D_c (two-sided)
-  double gap_mean = 0.0;                     // mean of T_0 (chi^2_n would give n)
+  std::vector<double> single_critical;  // per candidate
+  Eigen::MatrixXd pair_critical;        // m x m (upper triangle used)
+  double beyond_critical = 0.0;         // family-wise, max over candidates of D_c
+  std::vector<double> interval_delta;   // per candidate: level quantile of D_c (two-sided)
+  double gap_mean = 0.0;                // mean of T_0 (chi^2_n would give n)
 };
 
 // The level quantile of chi2 = |L^-1 (y - mean of K seeds)|^2 when y and the K seeds are drawn from

@@ -10,7 +10,8 @@ namespace scree::calibrate {
 
 ObservableLayout make_layout(std::vector<double> grid_x_m, std::vector<std::string> curves, std::string coarse_species,
                              std::vector<double> probabilities) {
-  ObservableLayout l{std::move(grid_x_m), std::move(curves), std::move(probabilities), std::move(coarse_species), {}, {}};
+  ObservableLayout l{
+      std::move(grid_x_m), std::move(curves), std::move(probabilities), std::move(coarse_species), {}, {}};
   for (const std::string& c : l.curves)
     for (double p : l.probabilities) {
       char name[64];
@@ -34,8 +35,14 @@ std::vector<double> resample(const std::vector<double>& x_m, const std::vector<d
   std::size_t hi = 1;
   for (std::size_t k = 0; k < grid_x_m.size(); ++k) {
     const double x = grid_x_m[k];
-    if (x <= x_m.front()) { out[k] = values.front(); continue; }
-    if (x >= x_m.back()) { out[k] = values.back(); continue; }
+    if (x <= x_m.front()) {
+      out[k] = values.front();
+      continue;
+    }
+    if (x >= x_m.back()) {
+      out[k] = values.back();
+      continue;
+    }
     while (x_m[hi] < x) ++hi;
     while (hi > 1 && x_m[hi - 1] >= x) --hi;
     const double t = (x - x_m[hi - 1]) / (x_m[hi] - x_m[hi - 1]);

@@ -13,19 +13,18 @@
 namespace scree::calibrate {
 
 struct ObservableLayout {
-  std::vector<double> grid_x_m;         // the measuring grid: right edges of the bins (m)
-  std::vector<std::string> curves;      // curve names, "all" first
-  std::vector<double> probabilities;    // quantile levels p in (0, 1)
-  std::string coarse_species;           // empty: no front-tail feature (one species)
-  std::vector<std::string> names;       // one per observable, e.g. "x50_small_m", "runout_m"
-  std::vector<std::string> units;       // "m" or "%"
+  std::vector<double> grid_x_m;       // the measuring grid: right edges of the bins (m)
+  std::vector<std::string> curves;    // curve names, "all" first
+  std::vector<double> probabilities;  // quantile levels p in (0, 1)
+  std::string coarse_species;         // empty: no front-tail feature (one species)
+  std::vector<std::string> names;     // one per observable, e.g. "x50_small_m", "runout_m"
+  std::vector<std::string> units;     // "m" or "%"
 
   std::size_t size() const { return names.size(); }
 };
 
 // curves: the experiment's curve names that the simulation also reports ("all" first).
-ObservableLayout make_layout(std::vector<double> grid_x_m, std::vector<std::string> curves,
-                             std::string coarse_species,
+ObservableLayout make_layout(std::vector<double> grid_x_m, std::vector<std::string> curves, std::string coarse_species,
                              std::vector<double> probabilities = {0.05, 0.25, 0.5, 0.75, 0.95});
 
 // The curve `values` (on `x_m`) at the points `grid_x_m`, linear in between, held constant

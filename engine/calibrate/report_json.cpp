@@ -39,7 +39,8 @@ json gap_json(const GapMetrics& g) {
 
 json bands_json(const std::map<std::string, CurveBand>& bands) {
   json out = json::object();
-  for (const auto& [k, b] : bands) out[k] = {{"mean", numbers(b.mean)}, {"low", numbers(b.low)}, {"high", numbers(b.high)}};
+  for (const auto& [k, b] : bands)
+    out[k] = {{"mean", numbers(b.mean)}, {"low", numbers(b.low)}, {"high", numbers(b.high)}};
   return out;
 }
 
@@ -48,10 +49,11 @@ json bands_json(const std::map<std::string, CurveBand>& bands) {
 json to_json(const CalibrationReport& r) {
   json values = json::object();
   for (const CalibratedParameter& c : r.calibrated) {
-    values[c.id] = {{"value", number(c.value)},
-                    {"interval_95", c.interval_lo ? json::array({number(*c.interval_lo), number(*c.interval_hi)}) : json(nullptr)},
-                    {"unit", c.unit},
-                    {"role", c.role}};
+    values[c.id] = {
+        {"value", number(c.value)},
+        {"interval_95", c.interval_lo ? json::array({number(*c.interval_lo), number(*c.interval_hi)}) : json(nullptr)},
+        {"unit", c.unit},
+        {"role", c.role}};
   }
   json ambiguity = nullptr;
   if (r.ambiguity)
@@ -83,47 +85,80 @@ json to_json(const CalibrationReport& r) {
                           {"rank", c.rank}});
   json calibrated = json::array();
   for (const CalibratedParameter& c : r.calibrated)
-    calibrated.push_back({{"id", c.id},
-                          {"unit", c.unit},
-                          {"role", c.role},
-                          {"base_value", number(c.base_value)},
-                          {"value", number(c.value)},
-                          {"interval_95", c.interval_lo ? json::array({number(*c.interval_lo), number(*c.interval_hi)}) : json(nullptr)},
-                          {"at_design_edge", c.at_design_edge}});
+    calibrated.push_back(
+        {{"id", c.id},
+         {"unit", c.unit},
+         {"role", c.role},
+         {"base_value", number(c.base_value)},
+         {"value", number(c.value)},
+         {"interval_95", c.interval_lo ? json::array({number(*c.interval_lo), number(*c.interval_hi)}) : json(nullptr)},
+         {"at_design_edge", c.at_design_edge}});
   json measured = json::object();
   for (const std::string& name : r.layout.curves)
-    if (const auto it = r.measured_curves.cumulative_percent.find(name); it != r.measured_curves.cumulative_percent.end())
+    if (const auto it = r.measured_curves.cumulative_percent.find(name);
+        it != r.measured_curves.cumulative_percent.end())
       measured[name] = numbers(it->second);
   json holdouts = json::array();
   for (const HoldOutResult& h : r.holdouts)
-    holdouts.push_back({{"name", h.name}, {"gap_before", gap_json(h.before)}, {"gap_after", gap_json(h.after)},
-                        {"gap_shrank", h.shrank}, {"w1_reduction", number(h.w1_reduction)}});
+    holdouts.push_back({{"name", h.name},
+                        {"gap_before", gap_json(h.before)},
+                        {"gap_after", gap_json(h.after)},
+                        {"gap_shrank", h.shrank},
+                        {"w1_reduction", number(h.w1_reduction)}});
   json seeds = r.seeds, vseeds = r.validation_seeds;
   json rules = json::array();
   for (const VerdictRule& v : r.rules) rules.push_back({{"rule", v.rule}, {"passed", v.passed}, {"detail", v.detail}});
-  return {{"verdict", {{"kind", to_string(r.kind)}, {"effects", r.effects}, {"values", values}, {"reason", r.reason},
-                       {"ambiguity", ambiguity}, {"rules", rules}, {"refused_effects", r.refused_effects}}},
-          {"gap_test", {{"chi2", number(r.chi2_before)}, {"critical", number(r.chi2_critical)}, {"gap", r.gap},
-                        {"observables", r.layout.size()}}},
-          {"observables", {{"names", r.layout.names}, {"units", r.layout.units}, {"measured", numbers(r.measured)},
-                           {"baseline_mean", numbers(r.baseline_mean)}, {"calibrated_mean", numbers(r.after_mean)},
-                           {"sigma", numbers(r.sigma)}, {"residual_whitened", numbers(r.residual_whitened)}}},
-          {"noise", {{"source", r.noise_source}, {"default_flagged", r.noise_default_flagged}, {"seeds", r.seeds.size()},
-                     {"shrinkage", number(r.shrinkage)}}},
+  return {{"verdict",
+           {{"kind", to_string(r.kind)},
+            {"effects", r.effects},
+            {"values", values},
+            {"reason", r.reason},
+            {"ambiguity", ambiguity},
+            {"rules", rules},
+            {"refused_effects", r.refused_effects}}},
+          {"gap_test",
+           {{"chi2", number(r.chi2_before)},
+            {"critical", number(r.chi2_critical)},
+            {"gap", r.gap},
+            {"observables", r.layout.size()}}},
+          {"observables",
+           {{"names", r.layout.names},
+            {"units", r.layout.units},
+            {"measured", numbers(r.measured)},
+            {"baseline_mean", numbers(r.baseline_mean)},
+            {"calibrated_mean", numbers(r.after_mean)},
+            {"sigma", numbers(r.sigma)},
+            {"residual_whitened", numbers(r.residual_whitened)}}},
+          {"noise",
+           {{"source", r.noise_source},
+            {"default_flagged", r.noise_default_flagged},
+            {"seeds", r.seeds.size()},
+            {"shrinkage", number(r.shrinkage)}}},
           {"candidates", candidates},
           {"calibrated", calibrated},
-          {"validation", {{"performed", r.validated}, {"chi2", number(r.chi2_after)},
-                          {"critical", r.validated ? number(r.chi2_after_critical) : json(nullptr)}}},
+          {"validation",
+           {{"performed", r.validated},
+            {"chi2", number(r.chi2_after)},
+            {"critical", r.validated ? number(r.chi2_after_critical) : json(nullptr)}}},
           {"gap_before", gap_json(r.gap_before)},
           {"gap_after", gap_json(r.gap_after)},
           {"gap_shrank", r.gap_shrank},
           {"w1_reduction", number(r.w1_reduction)},
-          {"curves", {{"x_m", numbers(r.layout.grid_x_m)}, {"measured", measured}, {"before", bands_json(r.before_curves)},
-                      {"after", bands_json(r.after_curves)}}},
+          {"curves",
+           {{"x_m", numbers(r.layout.grid_x_m)},
+            {"measured", measured},
+            {"before", bands_json(r.before_curves)},
+            {"after", bands_json(r.after_curves)}}},
           {"holdouts", holdouts},
-          {"provenance", {{"experiment", r.experiment_name}, {"simulations", r.simulations}, {"seeds", seeds},
-                          {"validation_seeds", vseeds}, {"noise_source", r.noise_source}, {"command", r.command},
-                          {"base_spec", r.base_spec}, {"calibrated_spec", r.calibrated_spec}}}};
+          {"provenance",
+           {{"experiment", r.experiment_name},
+            {"simulations", r.simulations},
+            {"seeds", seeds},
+            {"validation_seeds", vseeds},
+            {"noise_source", r.noise_source},
+            {"command", r.command},
+            {"base_spec", r.base_spec},
+            {"calibrated_spec", r.calibrated_spec}}}};
 }
 
 }  // namespace scree::calibrate

@@ -42,7 +42,8 @@ std::string curves_svg(const CalibrationReport& r) {
     if (r.validated)
       if (const auto it = r.after_curves.find(name); it != r.after_curves.end())
         p.series.push_back(band_series("after", it->second, "#0072B2", svg::Dash::solid));
-    if (const auto it = r.measured_curves.cumulative_percent.find(name); it != r.measured_curves.cumulative_percent.end())
+    if (const auto it = r.measured_curves.cumulative_percent.find(name);
+        it != r.measured_curves.cumulative_percent.end())
       p.series.push_back(svg::scatter("measured", x, svg::to_values(it->second), svg::Marker::circle, "#000000"));
     p.legend = svg::LegendPlacement::bottom_right;
     fig.panels.push_back(std::move(p));
@@ -94,8 +95,9 @@ void gap_table(std::ostringstream& md, const CalibrationReport& r) {
        << (a != r.gap_after.rmse_percent.end() ? fmt(a->second.mean) : "–") << " | ±"
        << (a != r.gap_after.rmse_percent.end() ? fmt(a->second.sd) : "–") << " |\n";
   }
-  md << "| runout error (m) | " << fmt(r.gap_before.runout_error_m.mean) << " | ±" << fmt(r.gap_before.runout_error_m.sd)
-     << " | " << fmt(r.gap_after.runout_error_m.mean) << " | ±" << fmt(r.gap_after.runout_error_m.sd) << " |\n\n";
+  md << "| runout error (m) | " << fmt(r.gap_before.runout_error_m.mean) << " | ±"
+     << fmt(r.gap_before.runout_error_m.sd) << " | " << fmt(r.gap_after.runout_error_m.mean) << " | ±"
+     << fmt(r.gap_after.runout_error_m.sd) << " |\n\n";
 }
 
 }  // namespace
@@ -120,21 +122,25 @@ MarkdownReport render_markdown(const CalibrationReport& r, const std::string& st
   }
   if (!r.rules.empty()) {
     md << "| verdict rule | passed | on |\n|---|---|---|\n";
-    for (const VerdictRule& v : r.rules) md << "| " << v.rule << " | " << (v.passed ? "yes" : "**no**") << " | " << v.detail << " |\n";
+    for (const VerdictRule& v : r.rules)
+      md << "| " << v.rule << " | " << (v.passed ? "yes" : "**no**") << " | " << v.detail << " |\n";
     md << "\n";
   }
-  if (r.ambiguity) md << "Ambiguous pair (|cos| = " << fmt(r.ambiguity->cosine) << "): " << r.ambiguity->note << ".\n\n";
+  if (r.ambiguity)
+    md << "Ambiguous pair (|cos| = " << fmt(r.ambiguity->cosine) << "): " << r.ambiguity->note << ".\n\n";
   md << "Gap test: χ² = " << fmt(r.chi2_before) << " over " << r.layout.size() << " observables, critical "
      << fmt(r.chi2_critical) << " (95 %). Noise: " << r.noise_source
-     << (r.noise_default_flagged ? " — **the measurement noise is the stated default** (no repeat runs)" : "") << ".\n\n";
+     << (r.noise_default_flagged ? " — **the measurement noise is the stated default** (no repeat runs)" : "")
+     << ".\n\n";
   if (!r.calibrated.empty()) {
     md << "## Calibrated parameters\n\n| parameter | role | before | after | 95 % interval |\n|---|---|---|---|---|\n";
     for (const CalibratedParameter& c : r.calibrated)
-      md << "| `" << c.id << "` (" << (c.unit.empty() ? "–" : c.unit) << ") | " << c.role << " | " << fmt(c.base_value) << " | "
-         << fmt(c.value) << " | "
+      md << "| `" << c.id << "` (" << (c.unit.empty() ? "–" : c.unit) << ") | " << c.role << " | " << fmt(c.base_value)
+         << " | " << fmt(c.value) << " | "
          << (c.interval_lo ? "[" + fmt(*c.interval_lo) + ", " + fmt(*c.interval_hi) + "]" : std::string("–"))
          << (c.at_design_edge ? " (at the design's edge)" : "") << " |\n";
-    md << "\nValidation with fresh seeds: χ² = " << fmt(r.chi2_after) << " (critical " << fmt(r.chi2_after_critical) << ").\n\n";
+    md << "\nValidation with fresh seeds: χ² = " << fmt(r.chi2_after) << " (critical " << fmt(r.chi2_after_critical)
+       << ").\n\n";
   }
   md << "## Deposit curves\n\n![cumulative curves](" << curves_file << ")\n\n";
   md << "## Gap metrics\n\n";
@@ -149,27 +155,29 @@ MarkdownReport render_markdown(const CalibrationReport& r, const std::string& st
     md << "| " << i << " | " << r.layout.names[i] << " | " << r.layout.units[i] << " | " << fmt(r.measured[k]) << " | "
        << fmt(r.baseline_mean[k]) << " | " << fmt(r.sigma[k]) << " | " << fmt(r.residual_whitened[k], "%.2f") << " |\n";
   }
-  md << "\n## Candidates\n\n| rank | candidate | existing | base | fitted | χ² | χ² drop | BIC | admissible | fits | detectable change |\n"
+  md << "\n## Candidates\n\n| rank | candidate | existing | base | fitted | χ² | χ² drop | BIC | admissible | fits | "
+        "detectable change |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CandidateRow& c : r.candidates)
-    md << "| " << (c.rank ? std::to_string(c.rank) : "–") << " | `" << c.id << "` | " << (c.existing ? "yes" : "no") << " | "
-       << fmt(c.base_value) << " | " << fmt(c.fitted_value) << " | " << fmt(c.chi2) << " | "
+    md << "| " << (c.rank ? std::to_string(c.rank) : "–") << " | `" << c.id << "` | " << (c.existing ? "yes" : "no")
+       << " | " << fmt(c.base_value) << " | " << fmt(c.fitted_value) << " | " << fmt(c.chi2) << " | "
        << (c.existing ? "–" : fmt(c.chi2_drop)) << " | " << (c.existing ? "–" : fmt(c.bic)) << " | "
        << (c.admissible ? "yes" : "no") << " | " << (c.fits ? "yes" : "no") << " | "
        << (c.detectable_change ? fmt(*c.detectable_change) : "–") << " |\n";
   if (!r.holdouts.empty()) {
-    md << "\n## Held-out mixtures (predicted, not fitted)\n\n| experiment | W1 before (m) | W1 after (m) | reduction | shrank |\n|---|---|---|---|---|\n";
+    md << "\n## Held-out mixtures (predicted, not fitted)\n\n| experiment | W1 before (m) | W1 after (m) | reduction | "
+          "shrank |\n|---|---|---|---|---|\n";
     for (const HoldOutResult& h : r.holdouts)
       md << "| " << h.name << " | " << fmt(h.before.w1_m.count("all") ? h.before.w1_m.at("all").mean : NAN) << " | "
-         << fmt(h.after.w1_m.count("all") ? h.after.w1_m.at("all").mean : NAN) << " | " << fmt(100 * h.w1_reduction, "%.1f")
-         << " % | " << (h.shrank ? "yes" : "no") << " |\n";
+         << fmt(h.after.w1_m.count("all") ? h.after.w1_m.at("all").mean : NAN) << " | "
+         << fmt(100 * h.w1_reduction, "%.1f") << " % | " << (h.shrank ? "yes" : "no") << " |\n";
   }
   md << "\n## Provenance\n\n- simulations: " << r.simulations << " distinct runs\n- seeds:";
   for (auto s : r.seeds) md << " " << s;
   md << "\n- validation seeds:";
   for (auto s : r.validation_seeds) md << " " << s;
-  md << "\n- noise: " << r.noise_source << (r.noise_default_flagged ? " (default measurement noise)" : "") << ", shrinkage λ = "
-     << fmt(r.shrinkage) << "\n- reproduce: `" << r.command << "`\n";
+  md << "\n- noise: " << r.noise_source << (r.noise_default_flagged ? " (default measurement noise)" : "")
+     << ", shrinkage λ = " << fmt(r.shrinkage) << "\n- reproduce: `" << r.command << "`\n";
   out.markdown = md.str();
   return out;
 }

@@ -27,7 +27,8 @@ SurfaceFit fit_response_surface(const std::vector<std::vector<double>>& design, 
   const std::size_t d = lo.size();
   const Eigen::Index terms = d == 1 ? 3 : 6;
   Eigen::MatrixXd x(static_cast<Eigen::Index>(design.size()), terms);
-  for (std::size_t i = 0; i < design.size(); ++i) x.row(static_cast<Eigen::Index>(i)) = basis(scaled(design[i], lo, hi)).transpose();
+  for (std::size_t i = 0; i < design.size(); ++i)
+    x.row(static_cast<Eigen::Index>(i)) = basis(scaled(design[i], lo, hi)).transpose();
   // Whitened responses: the surface of z-space directly (the whitening is linear).
   const Eigen::MatrixXd w = noise.whiten(Eigen::MatrixXd(means.transpose())).transpose();  // m x n
   const Eigen::VectorXd wm = noise.whiten(measured);

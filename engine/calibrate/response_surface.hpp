@@ -16,11 +16,11 @@
 namespace scree::calibrate {
 
 struct SurfaceFit {
-  std::vector<double> optimum;           // u* (one per design variable)
-  double chi2_min = 0.0;                 // of the surface at u*
+  std::vector<double> optimum;                  // u* (one per design variable)
+  double chi2_min = 0.0;                        // of the surface at u*
   double interval_lo = 0.0, interval_hi = 0.0;  // of the first variable
-  bool at_edge = false;                  // u*_1 on the boundary of the design box
-  double interval_scale = 1.0;           // Birge ratio sqrt(chi2_min / dof) applied to the interval (1: none)
+  bool at_edge = false;                         // u*_1 on the boundary of the design box
+  double interval_scale = 1.0;                  // Birge ratio sqrt(chi2_min / dof) applied to the interval (1: none)
 };
 
 // design: m points of d (1 or 2) variables; means: m x n observable means at the points;

@@ -37,18 +37,22 @@ DepositCurves deposit_curves_from_result(const nlohmann::json& result) {
       for (const auto& [name, values] : cum->items()) {
         if (!values.is_array() || values.empty()) continue;
         // The share of the curve's released mass that is still in the deposit.
-        const double kept_kg = sum_of(masses.value(name, nlohmann::json::array())) + (name == "all" ? upstream_kg + downstream_kg : 0.0);
-        const double lost_kg = name == "all" ? number_or(stats, "lost_mass_kg", 0.0) : number_or(lost_by_species, name.c_str(), 0.0);
+        const double kept_kg =
+            sum_of(masses.value(name, nlohmann::json::array())) + (name == "all" ? upstream_kg + downstream_kg : 0.0);
+        const double lost_kg =
+            name == "all" ? number_or(stats, "lost_mass_kg", 0.0) : number_or(lost_by_species, name.c_str(), 0.0);
         const double kept = kept_kg + lost_kg > 0.0 ? kept_kg / (kept_kg + lost_kg) : 1.0;
         std::vector<double> curve = {0.0};
         for (const auto& v : values) curve.push_back(kept * (v.is_number() ? v.get<double>() : 0.0));
-        if (curve.size() != out.x_m.size()) throw std::runtime_error("deposit curve '" + name + "' does not match the bins");
+        if (curve.size() != out.x_m.size())
+          throw std::runtime_error("deposit curve '" + name + "' does not match the bins");
         out.cumulative_percent[name] = std::move(curve);
       }
     }
   }
   const auto runout = result.find("runout");
-  if (runout != result.end() && runout->is_object() && runout->contains("front_x_m") && (*runout)["front_x_m"].is_number())
+  if (runout != result.end() && runout->is_object() && runout->contains("front_x_m") &&
+      (*runout)["front_x_m"].is_number())
     out.runout_m = (*runout)["front_x_m"].get<double>();
   return out;
 }

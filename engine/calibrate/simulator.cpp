@@ -11,7 +11,7 @@ std::vector<DepositCurves> run_batch(const Simulator& simulator, const std::vect
   std::vector<std::exception_ptr> failures(specs.size());
   const int n = static_cast<int>(specs.size());
   const int team = threads > 0 ? threads : 1;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(team) if(team > 1)
+#pragma omp parallel for schedule(dynamic, 1) num_threads(team) if (team > 1)
   for (int k = 0; k < n; ++k) {
     const JobSpec& spec = specs[static_cast<std::size_t>(k)];
     try {

@@ -17,9 +17,9 @@ namespace scree::calibrate {
 // Cumulative mass curves on one x grid: cumulative_percent[name][k] is the share (%) of the mass
 // of `name` ("all" or a species) at or upstream of x_m[k]. x_m strictly increasing.
 struct DepositCurves {
-  std::vector<double> x_m;                                      // (m)
+  std::vector<double> x_m;                                        // (m)
   std::map<std::string, std::vector<double>> cumulative_percent;  // (%), one per x_m
-  std::optional<double> runout_m;                               // deposit front (m)
+  std::optional<double> runout_m;                                 // deposit front (m)
 };
 
 using Simulator = std::function<DepositCurves(const JobSpec& spec)>;

@@ -62,11 +62,13 @@ std::vector<Parcel> run_parcels(const JobSpec& spec, const StandinOptions& optio
     }
     for (double di : d) {
       const double r = 0.5 * di;
-      const double scale = (1.0 - segregation * (di - d_mean) / d_mean) * f_run * volume_effect * (1.0 + 0.08 * normal(rng));
+      const double scale =
+          (1.0 - segregation * (di - d_mean) / d_mean) * f_run * volume_effect * (1.0 + 0.08 * normal(rng));
       const double base_rolling = mu_rb * (d_b > 0.0 ? d_b / (d_b + di) : 1.0);
-      const double mu_common = 0.9 * c.flow_base.friction + 0.1 * c.flow_flow.friction + mu_rff * d_mean / (di + d_mean) +
-                               0.12 * std::sqrt(d_b / di) + c.flow_wall.friction * depth / width +
-                               0.002 * k_coh / (s.density_kg_m3 * kG * di) + 0.1 * (1.0 - e * e);
+      const double mu_common = 0.9 * c.flow_base.friction + 0.1 * c.flow_flow.friction +
+                               mu_rff * d_mean / (di + d_mean) + 0.12 * std::sqrt(d_b / di) +
+                               c.flow_wall.friction * depth / width + 0.002 * k_coh / (s.density_kg_m3 * kG * di) +
+                               0.1 * (1.0 - e * e);
       // Grains roll mostly on the gentle channel: base rolling resistance acts there in full.
       const double mu = (mu_common + 0.3 * base_rolling) * scale;
       const double mu_channel = (mu_common + 1.5 * base_rolling) * scale;

@@ -49,15 +49,17 @@ void apply_verdict_rules(const std::vector<Candidate>& library, CalibrationRepor
     if (cp->interval_lo && cp->interval_hi) {
       const bool covers = *cp->interval_lo - tolerance <= off && off <= *cp->interval_hi + tolerance;
       rep.rules.push_back({"interval_covers_off_value", !covers,
-                           id + " 95 % interval [" + number_text(*cp->interval_lo) + ", " + number_text(*cp->interval_hi) +
-                               "], off value " + number_text(off)});
+                           id + " 95 % interval [" + number_text(*cp->interval_lo) + ", " +
+                               number_text(*cp->interval_hi) + "], off value " + number_text(off)});
       consistent_with_off = consistent_with_off || covers;
       refuse = refuse || covers;
     }
-    const bool at_bound = std::abs(cp->value - c->min_value) <= tolerance || std::abs(cp->value - c->max_value) <= tolerance;
+    const bool at_bound =
+        std::abs(cp->value - c->min_value) <= tolerance || std::abs(cp->value - c->max_value) <= tolerance;
     rep.rules.push_back({"range_bound", !at_bound,
-                         id + " calibrated at " + number_text(cp->value) + ", range [" + number_text(c->min_value) + ", " +
-                             number_text(c->max_value) + "]" + (at_bound ? ": pinned at a bound, the effect's real size is not known" : "")});
+                         id + " calibrated at " + number_text(cp->value) + ", range [" + number_text(c->min_value) +
+                             ", " + number_text(c->max_value) + "]" +
+                             (at_bound ? ": pinned at a bound, the effect's real size is not known" : "")});
     consistent_with_off = consistent_with_off || at_off;
     refuse = refuse || at_off || at_bound;
   }
@@ -67,10 +69,11 @@ void apply_verdict_rules(const std::vector<Candidate>& library, CalibrationRepor
   // value, e.g. 112 > 18.8 with W1 0.088 -> 0.021 m.)
   if (rep.validated) {
     const bool validates = rep.chi2_after <= rep.chi2_after_critical;
-    rep.rules.push_back({"validates", validates,
-                         "validation chi2 " + number_text(rep.chi2_after) + (validates ? " <= " : " > ") +
-                             number_text(rep.chi2_after_critical) +
-                             (validates ? "" : ": the calibrated model still misses the measurement beyond the noise")});
+    rep.rules.push_back(
+        {"validates", validates,
+         "validation chi2 " + number_text(rep.chi2_after) + (validates ? " <= " : " > ") +
+             number_text(rep.chi2_after_critical) +
+             (validates ? "" : ": the calibrated model still misses the measurement beyond the noise")});
     refuse = refuse || !validates;
   }
   if (rep.gap_before.w1_m.contains("all") && rep.gap_after.w1_m.contains("all")) {
@@ -100,13 +103,14 @@ void apply_verdict_rules(const std::vector<Candidate>& library, CalibrationRepor
   rep.effects.clear();
   if (consistent_with_off && (gap_grew || !rep.gap_shrank)) {
     rep.kind = VerdictKind::no_discrepancy;
-    rep.reason = "the gap test fired, but the best candidate is consistent with being absent and calibrating it does "
-                 "not shrink the gap, so the alarm is not confirmed: " + failed;
+    rep.reason =
+        "the gap test fired, but the best candidate is consistent with being absent and calibrating it does "
+        "not shrink the gap, so the alarm is not confirmed: " +
+        failed;
   } else {
     rep.kind = VerdictKind::unexplained;
     rep.reason = "a name was refused by the verdict rules: " + failed;
   }
 }
-
 
 }  // namespace scree::calibrate

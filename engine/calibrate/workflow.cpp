@@ -20,7 +20,8 @@ std::vector<Candidate> chosen_candidates(const std::vector<std::string>& ids) {
     if (it == library.end()) {
       std::string known;
       for (const Candidate& c : library) known += (known.empty() ? "" : ", ") + c.id;
-      errors.push_back({"/candidates/" + std::to_string(k), "unknown candidate '" + ids[k] + "' (known: " + known + ")"});
+      errors.push_back(
+          {"/candidates/" + std::to_string(k), "unknown candidate '" + ids[k] + "' (known: " + known + ")"});
     } else if (seen.insert(ids[k]).second) {
       out.push_back(*it);
     }
@@ -31,8 +32,9 @@ std::vector<Candidate> chosen_candidates(const std::vector<std::string>& ids) {
 
 }  // namespace
 
-CalibrationReport run_calibration(const MeasuredExperiment& experiment, const JobSpec& base_in, const Simulator& simulator,
-                                  const WorkflowOptions& options, const std::vector<HoldOut>& holdouts) {
+CalibrationReport run_calibration(const MeasuredExperiment& experiment, const JobSpec& base_in,
+                                  const Simulator& simulator, const WorkflowOptions& options,
+                                  const std::vector<HoldOut>& holdouts) {
   return run_calibration(experiment, base_in, batch_simulator(simulator, options.threads), options, holdouts);
 }
 
@@ -42,10 +44,10 @@ CalibrationReport run_calibration(const MeasuredExperiment& experiment, const Jo
                                   const BatchSimulator& simulator, const WorkflowOptions& options,
                                   const std::vector<HoldOut>& holdouts) {
   CalibrationRun run(experiment, base_in, simulator, options, chosen_candidates(options.candidates));  // 1-2
-  run.measure_signatures();                                                                           // 4
-  run.screen();                                                                                       // 3, 5
-  run.calibrate();                                                                                    // 6
-  run.validate_and_resolve();                                                                         // 7
+  run.measure_signatures();                                                                            // 4
+  run.screen();                                                                                        // 3, 5
+  run.calibrate();                                                                                     // 6
+  run.validate_and_resolve();                                                                          // 7
   run.predict_holdouts(holdouts);
   return run.take_report();
 }

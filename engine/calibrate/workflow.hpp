@@ -27,25 +27,25 @@ namespace scree::calibrate {
 // Measurement noise assumed when the experiment has fewer than two repeats (flagged in the
 // report): standard deviations of one measured value.
 struct DefaultNoise {
-  double quantile_m = 0.02;  // a deposit quantile (m): about a tenth of the 0.2 m weighing bins
-  double runout_m = 0.05;    // the measured runout (m)
-  double tail_percent = 1.0; // the front-tail share (%)
+  double quantile_m = 0.02;   // a deposit quantile (m): about a tenth of the 0.2 m weighing bins
+  double runout_m = 0.05;     // the measured runout (m)
+  double tail_percent = 1.0;  // the front-tail share (%)
 };
 
 struct WorkflowOptions {
-  std::vector<std::string> candidates;  // candidate ids to consider; empty: the whole library
+  std::vector<std::string> candidates;   // candidate ids to consider; empty: the whole library
   std::size_t seeds = 6;                 // packing seeds of every simulated point
   std::uint64_t first_seed = 1001;       // seeds first_seed .. first_seed + seeds - 1 (common)
   std::uint64_t validation_seed = 9001;  // fresh seeds of the validation runs
   // Probe changes of a missing candidate, in probe steps: paired runs at each give its response
   // beyond the linear range (an existing parameter is probed at the first only).
   std::vector<double> probe_multiples = {1.0, 2.0, 4.0, 8.0, 16.0};
-  std::size_t design_levels = 5;         // levels of the effect's parameter in the design
-  std::size_t existing_levels = 3;       // levels of its most similar existing parameter (1: none)
+  std::size_t design_levels = 5;    // levels of the effect's parameter in the design
+  std::size_t existing_levels = 3;  // levels of its most similar existing parameter (1: none)
   DefaultNoise default_noise;
-  double level = 0.95;                   // of the gap and fit tests
-  int threads = 1;                       // simulations run in parallel
-  std::string command;                   // the command that reproduces the run (provenance)
+  double level = 0.95;  // of the gap and fit tests
+  int threads = 1;      // simulations run in parallel
+  std::string command;  // the command that reproduces the run (provenance)
   // Called as each step starts its simulations: "baseline", "signatures", "calibration",
   // "validation", "holdouts". Empty: not called.
   std::function<void(const std::string& stage)> on_stage;
@@ -59,17 +59,17 @@ struct HoldOut {
 
 struct CandidateRow {
   std::string id, unit, description;
-  bool existing = false;        // active in the baseline: re-fitted, not named
+  bool existing = false;  // active in the baseline: re-fitted, not named
   double base_value = 0.0;
   std::optional<double> off_value;
   double min_value = 0.0, max_value = 0.0, probe_step = 0.0;
-  std::vector<double> signature;  // d(observable)/d(parameter), observable units per unit
-  double signature_norm = 0.0;    // whitened, after removing the existing parameters' span
+  std::vector<double> signature;              // d(observable)/d(parameter), observable units per unit
+  double signature_norm = 0.0;                // whitened, after removing the existing parameters' span
   std::optional<double> detectable_change;    // smallest change the gap test sees with 50 % power
   std::optional<double> identifiable_change;  // the same for the part the existing parameters cannot mimic
   double chi2 = 0.0, chi2_drop = 0.0, bic = 0.0, fitted_value = 0.0;
   bool admissible = false, fits = false;
-  int rank = 0;                   // 1 = best missing candidate; 0 for existing parameters
+  int rank = 0;  // 1 = best missing candidate; 0 for existing parameters
 };
 
 struct CalibratedParameter {
@@ -92,7 +92,7 @@ struct HoldOutResult {
 
 // One of the rules a `named` verdict must pass (issue 15): whether it held, and why.
 struct VerdictRule {
-  std::string rule;    // "effect_off_value", "interval_covers_off_value", "range_bound", "validates", "gap_shrank"
+  std::string rule;  // "effect_off_value", "interval_covers_off_value", "range_bound", "validates", "gap_shrank"
   bool passed = true;
   std::string detail;  // the numbers it was decided on
 };

@@ -62,11 +62,16 @@ std::string parse_calibrate_options(const std::vector<std::string>& args, Calibr
     const std::string& arg = args[a];
     if (a + 1 >= args.size()) return arg + " needs a value";
     const std::string& v = args[++a];
-    if (arg == "--experiment") o.experiment_path = v;
-    else if (arg == "--base") o.base_path = v;
-    else if (arg == "--out") o.out_path = v;
-    else if (arg == "--candidates") o.workflow.candidates = split_comma_list(v);
-    else if (arg == "--simulator") o.simulator_name = v;
+    if (arg == "--experiment")
+      o.experiment_path = v;
+    else if (arg == "--base")
+      o.base_path = v;
+    else if (arg == "--out")
+      o.out_path = v;
+    else if (arg == "--candidates")
+      o.workflow.candidates = split_comma_list(v);
+    else if (arg == "--simulator")
+      o.simulator_name = v;
     else if (arg == "--threads" || arg == "--seeds") {
       int n = 0;
       try {
@@ -74,9 +79,12 @@ std::string parse_calibrate_options(const std::vector<std::string>& args, Calibr
       } catch (...) {
         n = 0;
       }
-      if (n <= 0 || (arg == "--seeds" && n < 2)) return arg + " needs a positive integer" + (arg == "--seeds" ? " >= 2" : "");
-      if (arg == "--threads") o.workflow.threads = n;
-      else o.workflow.seeds = static_cast<std::size_t>(n);
+      if (n <= 0 || (arg == "--seeds" && n < 2))
+        return arg + " needs a positive integer" + (arg == "--seeds" ? " >= 2" : "");
+      if (arg == "--threads")
+        o.workflow.threads = n;
+      else
+        o.workflow.seeds = static_cast<std::size_t>(n);
     } else {
       return "unknown option '" + arg + "'";
     }
@@ -126,7 +134,8 @@ int calibrate_command(const std::vector<std::string>& args) {
   }
   calibrate::CalibrationReport report;
   try {
-    const calibrate::Simulator sim = o.simulator_name == "dem" ? calibrate::dem_simulator() : calibrate::standin_simulator();
+    const calibrate::Simulator sim =
+        o.simulator_name == "dem" ? calibrate::dem_simulator() : calibrate::standin_simulator();
     report = calibrate::run_calibration(*experiment.experiment, *base.spec, sim, o.workflow);
   } catch (const InvalidInput& e) {
     std::cerr << "scree-sim calibrate: invalid input: " << e.what() << "\n";
@@ -139,7 +148,8 @@ int calibrate_command(const std::vector<std::string>& args) {
   if (!md_path) return kExitFailed;
   std::cout << "verdict: " << calibrate::to_string(report.kind);
   for (const std::string& e : report.effects) std::cout << " " << e;
-  std::cout << " (" << report.simulations << " simulations); report: " << o.out_path << ", " << md_path->string() << "\n";
+  std::cout << " (" << report.simulations << " simulations); report: " << o.out_path << ", " << md_path->string()
+            << "\n";
   return kExitOk;
 }
 

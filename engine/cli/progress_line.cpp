@@ -12,8 +12,8 @@ ProgressLine::ProgressLine(std::ostream& out) : out_(out), terminal_(isatty(STDE
 
 void ProgressLine::show(const RunProgress& p) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-8s t = %6.3f / %.2f s  %5.1f%%  %.3g particle-steps/s  ETA %s",
-                p.phase.c_str(), p.time_s, p.end_time_s, 100.0 * p.fraction, p.particle_steps_per_s,
+  std::snprintf(buf, sizeof buf, "%-8s t = %6.3f / %.2f s  %5.1f%%  %.3g particle-steps/s  ETA %s", p.phase.c_str(),
+                p.time_s, p.end_time_s, 100.0 * p.fraction, p.particle_steps_per_s,
                 p.eta_s > 0 ? (std::to_string(static_cast<long>(p.eta_s + 0.5)) + " s").c_str() : "--");
   if (terminal_) {
     out_ << "\r" << buf << "\033[K" << std::flush;

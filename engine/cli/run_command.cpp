@@ -173,7 +173,8 @@ void set_up_outputs(const RunOptions& o, const JobSpec& spec, RunHooks& hooks, P
 
 void print_summary(const RunOptions& o, const ResultDocument& r) {
   const RunStats& st = r.stats;
-  std::fprintf(stderr, "scree-sim: %s -> %s: %zu grains, runout x95 %s m, %s after %.2f s simulated (tank %s%s), %.1f s wall\n",
+  std::fprintf(stderr,
+               "scree-sim: %s -> %s: %zu grains, runout x95 %s m, %s after %.2f s simulated (tank %s%s), %.1f s wall\n",
                o.job_path.c_str(), o.out_path.c_str(), st.particles_moving,
                r.runout ? std::to_string(r.runout->x95_m).c_str() : "n/a", std::string(to_string(st.ended_by)).c_str(),
                st.simulated_time_s, st.tank_source.c_str(),
@@ -182,8 +183,8 @@ void print_summary(const RunOptions& o, const ResultDocument& r) {
 
 // The options that only a flume run has (a repose test has no tank, gate or deposit frames).
 bool uses_flume_only_options(const RunOptions& o) {
-  return !o.vtk_dir.empty() || !o.state_out_path.empty() || !o.state_in_path.empty() ||
-         !o.final_state_path.empty() || !o.checkpoint_path.empty() || !o.resume_path.empty();
+  return !o.vtk_dir.empty() || !o.state_out_path.empty() || !o.state_in_path.empty() || !o.final_state_path.empty() ||
+         !o.checkpoint_path.empty() || !o.resume_path.empty();
 }
 
 }  // namespace
@@ -195,11 +196,13 @@ int run_command(const std::vector<std::string>& args, const ScenarioRunner& repo
   if (!spec) return kExitInvalid;
   if (spec->scenario == "repose") {
     if (!repose) {
-      std::cerr << "scree-sim: " << o.job_path << " is a repose job, and this build has no repose module (SCREE_MODULES)\n";
+      std::cerr << "scree-sim: " << o.job_path
+                << " is a repose job, and this build has no repose module (SCREE_MODULES)\n";
       return kExitFailed;
     }
     if (uses_flume_only_options(o))
-      return usage_error("--vtk, --state-out, --state-in, --final-state-out, --checkpoint and --resume are for flume jobs");
+      return usage_error(
+          "--vtk, --state-out, --state-in, --final-state-out, --checkpoint and --resume are for flume jobs");
     return repose(*spec, ScenarioRunArgs{o.job_path, o.out_path, o.threads, o.progress, o.json_progress});
   }
   RunHooks hooks;
@@ -226,8 +229,8 @@ int run_command(const std::vector<std::string>& args, const ScenarioRunner& repo
     return kExitOk;
   } catch (const InvalidInput& e) {
     if (o.progress) line.finish();
-    std::cerr << o.job_path << (o.state_in_path.empty() ? "" : " with " + o.state_in_path)
-              << ": invalid job spec" << (o.state_in_path.empty() ? "" : " or settled state") << ":\n";
+    std::cerr << o.job_path << (o.state_in_path.empty() ? "" : " with " + o.state_in_path) << ": invalid job spec"
+              << (o.state_in_path.empty() ? "" : " or settled state") << ":\n";
     print_field_errors(e.errors());
     return kExitInvalid;
   } catch (const CheckpointError& e) {

@@ -19,7 +19,7 @@ extern const char* const kRunUsage;
 // refused before it is called).
 struct ScenarioRunArgs {
   std::string job_path, out_path;
-  int threads = 0;  // 0: all cores
+  int threads = 0;                               // 0: all cores
   bool progress = false, json_progress = false;  // a progress line on stderr; JSON lines on stdout
 };
 // Runs a non-flume scenario's job; returns the exit code.

@@ -52,8 +52,8 @@ int cmd_validate(const std::vector<std::string>& args) {
     std::cout << args[0] << ": valid (scenario " << spec->scenario << ", " << spec->species.size() << " species)\n";
     return kExitOk;
   }
-  std::cout << args[0] << ": valid (" << spec->species.size() << " species, "
-            << spec->flume.segments.size() << " segments)\n";
+  std::cout << args[0] << ": valid (" << spec->species.size() << " species, " << spec->flume.segments.size()
+            << " segments)\n";
   // The figures scree-server's admission control compares with its limits (docs/api.md).
   std::cout << "estimate (default cost model):\n" << describe(estimate_job_cost(*spec));
   return kExitOk;

@@ -12,15 +12,13 @@
 namespace scree {
 
 struct ContactHistory {
-  Vec3 shear_m = Vec3::Zero();               // stored tangential spring displacement
-  Vec3 rolling_torque_n_m = Vec3::Zero();    // stored epsd / epsd2 rolling spring torque
+  Vec3 shear_m = Vec3::Zero();             // stored tangential spring displacement
+  Vec3 rolling_torque_n_m = Vec3::Zero();  // stored epsd / epsd2 rolling spring torque
 };
 
 struct ContactKey {
   std::uint64_t a = 0, b = 0;
-  friend bool operator<(const ContactKey& x, const ContactKey& y) {
-    return x.a < y.a || (x.a == y.a && x.b < y.b);
-  }
+  friend bool operator<(const ContactKey& x, const ContactKey& y) { return x.a < y.a || (x.a == y.a && x.b < y.b); }
   friend bool operator==(const ContactKey& x, const ContactKey& y) { return x.a == y.a && x.b == y.b; }
 };
 
@@ -37,8 +35,7 @@ class HistorySnapshot {
   }
   void add(const ContactKey& key, const ContactHistory& h) { entries_.push_back({key, h}); }
   void finish() {
-    std::sort(entries_.begin(), entries_.end(),
-              [](const Entry& x, const Entry& y) { return x.key < y.key; });
+    std::sort(entries_.begin(), entries_.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
     // Where the entries of each first id start, so that a lookup scans the few entries of its own
     // first id instead of searching them all (the list rebuild looks up every listed pair). Ids
     // are dense (0 .. particles - 1); for sparse ids the index would be large, and lookups search.

@@ -12,16 +12,15 @@
 namespace scree {
 
 struct NormalContact {
-  double force_n = 0.0;             // total normal force (N), >= 0 unless pulling is allowed
-  double stiffness_n_m = 0.0;       // k_n = 4/3 E* sqrt(R* d) (N/m), used by epsd rolling
-  double contact_radius_m = 0.0;    // a = sqrt(R* d) (m); S_t = 8 G* a (tangential, epsd2)
-  double elastic_energy_j = 0.0;    // 8/15 E* sqrt(R*) d^(5/2) (J), for energy checks
-  double damping_n_s_m = 0.0;       // gamma_n (N s/m)
+  double force_n = 0.0;           // total normal force (N), >= 0 unless pulling is allowed
+  double stiffness_n_m = 0.0;     // k_n = 4/3 E* sqrt(R* d) (N/m), used by epsd rolling
+  double contact_radius_m = 0.0;  // a = sqrt(R* d) (m); S_t = 8 G* a (tangential, epsd2)
+  double elastic_energy_j = 0.0;  // 8/15 E* sqrt(R*) d^(5/2) (J), for energy checks
+  double damping_n_s_m = 0.0;     // gamma_n (N s/m)
 };
 
-inline NormalContact hertz_normal(double overlap_m, double normal_speed_m_s,
-                                  double effective_radius_m, double effective_mass_kg,
-                                  const PairCoefficients& c, bool allow_pull) {
+inline NormalContact hertz_normal(double overlap_m, double normal_speed_m_s, double effective_radius_m,
+                                  double effective_mass_kg, const PairCoefficients& c, bool allow_pull) {
   NormalContact out;
   const double a = std::sqrt(effective_radius_m * overlap_m);
   const double sn = 2.0 * c.effective_youngs_pa * a;

@@ -19,24 +19,21 @@ FieldErrors InteractionParameters::validate(const std::string& pointer) const {
     errors.push_back({pointer + "/friction", "must be a finite number >= 0"});
   if (!(rolling_friction >= 0.0) || !std::isfinite(rolling_friction))
     errors.push_back({pointer + "/rolling_friction", "must be a finite number >= 0"});
-  if (!(restitution > 0.0 && restitution <= 1.0))
-    errors.push_back({pointer + "/restitution", "must be in (0, 1]"});
+  if (!(restitution > 0.0 && restitution <= 1.0)) errors.push_back({pointer + "/restitution", "must be in (0, 1]"});
   if (!(cohesion_energy_density_j_m3 >= 0.0) || !std::isfinite(cohesion_energy_density_j_m3))
     errors.push_back({pointer + "/cohesion_energy_density_j_m3", "must be a finite number >= 0"});
   return errors;
 }
 
 PairTable::PairTable(const std::vector<Material>& materials,
-                     const std::vector<std::vector<InteractionParameters>>& interactions,
-                     DampingModel damping_model)
+                     const std::vector<std::vector<InteractionParameters>>& interactions, DampingModel damping_model)
     : count_(materials.size()), materials_(materials), table_(count_ * count_) {
   FieldErrors errors;
   if (materials.empty()) errors.push_back({"/materials", "at least one material is required"});
   for (std::size_t a = 0; a < count_; ++a)
     for (auto& e : materials[a].validate("/materials/" + std::to_string(a))) errors.push_back(e);
   if (interactions.size() != count_) {
-    errors.push_back({"/interactions", "must have one row per material (" +
-                                           std::to_string(count_) + ")"});
+    errors.push_back({"/interactions", "must have one row per material (" + std::to_string(count_) + ")"});
   } else {
     for (std::size_t a = 0; a < count_; ++a) {
       if (interactions[a].size() != count_) {
@@ -45,8 +42,7 @@ PairTable::PairTable(const std::vector<Material>& materials,
         continue;
       }
       for (std::size_t b = a; b < count_; ++b) {
-        for (auto& e : interactions[a][b].validate("/interactions/" + std::to_string(a) + "/" +
-                                                   std::to_string(b)))
+        for (auto& e : interactions[a][b].validate("/interactions/" + std::to_string(a) + "/" + std::to_string(b)))
           errors.push_back(e);
       }
     }
@@ -69,9 +65,8 @@ PairTable::PairTable(const std::vector<Material>& materials,
       PairCoefficients c;
       c.effective_youngs_pa = 1.0 / ((1.0 - ma.poisson_ratio * ma.poisson_ratio) / ma.youngs_modulus_pa +
                                      (1.0 - mb.poisson_ratio * mb.poisson_ratio) / mb.youngs_modulus_pa);
-      c.effective_shear_pa =
-          1.0 / (2.0 * (2.0 - ma.poisson_ratio) * (1.0 + ma.poisson_ratio) / ma.youngs_modulus_pa +
-                 2.0 * (2.0 - mb.poisson_ratio) * (1.0 + mb.poisson_ratio) / mb.youngs_modulus_pa);
+      c.effective_shear_pa = 1.0 / (2.0 * (2.0 - ma.poisson_ratio) * (1.0 + ma.poisson_ratio) / ma.youngs_modulus_pa +
+                                    2.0 * (2.0 - mb.poisson_ratio) * (1.0 + mb.poisson_ratio) / mb.youngs_modulus_pa);
       c.friction = ip.friction;
       c.rolling_friction = ip.rolling_friction;
       c.restitution = ip.restitution;

@@ -18,9 +18,9 @@ namespace scree {
 
 // Parameters a user chooses for one pair of materials.
 struct InteractionParameters {
-  double friction = 0.5;          // Coulomb sliding friction coefficient, >= 0
-  double rolling_friction = 0.0;  // rolling resistance coefficient mu_r, >= 0
-  double restitution = 0.5;       // normal coefficient of restitution, in (0, 1]
+  double friction = 0.5;                      // Coulomb sliding friction coefficient, >= 0
+  double rolling_friction = 0.0;              // rolling resistance coefficient mu_r, >= 0
+  double restitution = 0.5;                   // normal coefficient of restitution, in (0, 1]
   double cohesion_energy_density_j_m3 = 0.0;  // k of cohesion sjkr (J/m^3); 0 = off
 
   FieldErrors validate(const std::string& pointer) const;
@@ -43,8 +43,7 @@ class PairTable {
  public:
   // materials: the material list; interactions[a][b] for a <= b is read (the table is made
   // symmetric). Throws InvalidInput naming "/materials/k/..." or "/interactions/a/b/...".
-  PairTable(const std::vector<Material>& materials,
-            const std::vector<std::vector<InteractionParameters>>& interactions,
+  PairTable(const std::vector<Material>& materials, const std::vector<std::vector<InteractionParameters>>& interactions,
             DampingModel damping_model);
 
   const PairCoefficients& operator()(std::uint16_t a, std::uint16_t b) const {

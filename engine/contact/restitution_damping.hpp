@@ -20,9 +20,9 @@
 namespace scree {
 
 enum class DampingModel {
-  exact_no_pull,  // force clamped at >= 0 (no attraction); eta tuned to meet e exactly
-  exact_pull,     // attractive damping force allowed near separation; eta tuned to meet e
-  liggghts,       // LIGGGHTS's closed form, attractive force allowed (as LIGGGHTS does)
+  exact_no_pull,     // force clamped at >= 0 (no attraction); eta tuned to meet e exactly
+  exact_pull,        // attractive damping force allowed near separation; eta tuned to meet e
+  liggghts,          // LIGGGHTS's closed form, attractive force allowed (as LIGGGHTS does)
   liggghts_no_pull,  // LIGGGHTS's closed form, force clamped at >= 0 (LIGGGHTS limitForce on)
 };
 

@@ -44,8 +44,8 @@ enum class RollingModel { none, cdt, epsd, epsd2 };
 
 struct RollingNone {
   static Vec3 compute(Vec3& /*stored*/, const Vec3& /*n*/, const Vec3& /*omega_rel*/, double /*dt*/,
-                      const NormalContact& /*normal*/, double /*effective_radius_m*/,
-                      const PairCoefficients& /*c*/, HistoryFrame /*frame*/) {
+                      const NormalContact& /*normal*/, double /*effective_radius_m*/, const PairCoefficients& /*c*/,
+                      HistoryFrame /*frame*/) {
     return Vec3::Zero();
   }
 };
@@ -65,9 +65,8 @@ struct RollingCdt {
 // at mu_r R* |F_n| (Ai et al. 2011 eqs. 12-13; LIGGGHTS rolling_model_epsd.h / _epsd2.h:
 // r_torque = history + kr wr dt, r_torque_max = fabs(Fn) reff rmu, history = capped torque).
 inline Vec3 elastic_plastic_rolling_torque(Vec3& stored_torque_n_m, const Vec3& n, const Vec3& omega_rel,
-                                           double time_step_s, double rolling_stiffness_n_m_rad,
-                                           double normal_force_n, double effective_radius_m,
-                                           const PairCoefficients& c, HistoryFrame frame) {
+                                           double time_step_s, double rolling_stiffness_n_m_rad, double normal_force_n,
+                                           double effective_radius_m, const PairCoefficients& c, HistoryFrame frame) {
   const Vec3 w = omega_rel - omega_rel.dot(n) * n;
   if (frame == HistoryFrame::rotate) rotate_into_plane(stored_torque_n_m, n);
   stored_torque_n_m -= rolling_stiffness_n_m_rad * time_step_s * w;

@@ -42,9 +42,8 @@ enum class CoulombTest { spring_and_dashpot, spring_only };
 enum class HistoryFrame { rotate, liggghts };
 
 inline Vec3 tangential_history_force(Vec3& shear_m, const Vec3& n, const Vec3& tangential_velocity_m_s,
-                                     double time_step_s, double normal_force_n,
-                                     double contact_radius_m, double normal_damping_n_s_m,
-                                     const PairCoefficients& c,
+                                     double time_step_s, double normal_force_n, double contact_radius_m,
+                                     double normal_damping_n_s_m, const PairCoefficients& c,
                                      CoulombTest coulomb = CoulombTest::spring_and_dashpot,
                                      HistoryFrame frame = HistoryFrame::rotate) {
   if (frame == HistoryFrame::rotate) {

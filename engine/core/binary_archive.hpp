@@ -64,7 +64,8 @@ class ArchiveReader {
   std::vector<T> vector(std::uint64_t max_count) {
     static_assert(std::is_trivially_copyable_v<T>);
     const auto n = value<std::uint64_t>();
-    if (n > max_count) fail("an array of " + std::to_string(n) + " entries (at most " + std::to_string(max_count) + ")");
+    if (n > max_count)
+      fail("an array of " + std::to_string(n) + " entries (at most " + std::to_string(max_count) + ")");
     need(n * sizeof(T));
     std::vector<T> v(n);
     if (n > 0) std::memcpy(v.data(), bytes_.data() + at_, n * sizeof(T));

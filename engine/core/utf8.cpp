@@ -20,11 +20,16 @@ bool is_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 
 // narrower than 80..BF after E0 (overlong), ED (surrogates), F0 (overlong) and F4 (> U+10FFFF).
 bool second_byte_allowed(unsigned char lead, unsigned char second) {
   switch (lead) {
-    case 0xE0: return second >= 0xA0 && second <= 0xBF;
-    case 0xED: return second >= 0x80 && second <= 0x9F;
-    case 0xF0: return second >= 0x90 && second <= 0xBF;
-    case 0xF4: return second >= 0x80 && second <= 0x8F;
-    default: return is_continuation(static_cast<char>(second));
+    case 0xE0:
+      return second >= 0xA0 && second <= 0xBF;
+    case 0xED:
+      return second >= 0x80 && second <= 0x9F;
+    case 0xF0:
+      return second >= 0x90 && second <= 0xBF;
+    case 0xF4:
+      return second >= 0x80 && second <= 0x8F;
+    default:
+      return is_continuation(static_cast<char>(second));
   }
 }
 
@@ -34,7 +39,8 @@ std::size_t utf8_sequence_at(std::string_view text, std::size_t at) {
   if (at >= text.size()) return 0;
   const std::size_t length = sequence_length(static_cast<unsigned char>(text[at]));
   if (length == 0 || at + length > text.size()) return 0;
-  if (length > 1 && !second_byte_allowed(static_cast<unsigned char>(text[at]), static_cast<unsigned char>(text[at + 1])))
+  if (length > 1 &&
+      !second_byte_allowed(static_cast<unsigned char>(text[at]), static_cast<unsigned char>(text[at + 1])))
     return 0;
   for (std::size_t k = 2; k < length; ++k)
     if (!is_continuation(text[at + k])) return 0;

@@ -36,11 +36,13 @@ class PointHash {
 
  private:
   std::array<std::int64_t, 3> cell(const Vec3& p) const {
-    return {static_cast<std::int64_t>(std::floor(p.x() / cell_m_)), static_cast<std::int64_t>(std::floor(p.y() / cell_m_)),
+    return {static_cast<std::int64_t>(std::floor(p.x() / cell_m_)),
+            static_cast<std::int64_t>(std::floor(p.y() / cell_m_)),
             static_cast<std::int64_t>(std::floor(p.z() / cell_m_))};
   }
   static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
-    return static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4FULL ^
+    return static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ULL ^
+           static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4FULL ^
            static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ULL;
   }
 
@@ -58,7 +60,7 @@ std::vector<ParticleInit> build_base_lattice(const FlumeProfile& profile, double
   const double usable_half_width_m = 0.5 * profile.width_m() - 0.5 * d;
   const int rows = static_cast<int>(std::floor(2.0 * usable_half_width_m / row_spacing_m + 1e-9)) + 1;
   const double first_row_y_m = -0.5 * (rows - 1) * row_spacing_m;  // rows centred across the channel
-  const double min_distance_m = 0.9 * d;  // overlap by more than 10% of d: drop
+  const double min_distance_m = 0.9 * d;                           // overlap by more than 10% of d: drop
   const double eps = 1e-9;
 
   std::vector<ParticleInit> out;

@@ -21,8 +21,7 @@ Vec3 normal_of(double angle_rad) { return {std::sin(angle_rad), 0.0, std::cos(an
 FieldErrors validate_flume_layout(const FlumeSpec& spec) {
   FieldErrors errors;
   if (!positive_finite(spec.width_m)) errors.push_back({"/flume/width_m", "must be > 0"});
-  if (!positive_finite(spec.side_wall_height_m))
-    errors.push_back({"/flume/side_wall_height_m", "must be > 0"});
+  if (!positive_finite(spec.side_wall_height_m)) errors.push_back({"/flume/side_wall_height_m", "must be > 0"});
   if (spec.segments.empty()) errors.push_back({"/flume/segments", "must have at least one segment"});
   for (std::size_t k = 0; k < spec.segments.size(); ++k) {
     const std::string at = "/flume/segments/" + std::to_string(k);
@@ -31,8 +30,7 @@ FieldErrors validate_flume_layout(const FlumeSpec& spec) {
     if (!std::isfinite(a) || a < 0.0 || a >= 90.0) errors.push_back({at + "/angle_deg", "must be in [0, 90)"});
   }
   if (!positive_finite(spec.tank.length_m)) errors.push_back({"/flume/tank/length_m", "must be > 0"});
-  if (!positive_finite(spec.tank.wall_height_m))
-    errors.push_back({"/flume/tank/wall_height_m", "must be > 0"});
+  if (!positive_finite(spec.tank.wall_height_m)) errors.push_back({"/flume/tank/wall_height_m", "must be > 0"});
   if (spec.tank.floor != "continue_slope" && spec.tank.floor != "horizontal")
     errors.push_back({"/flume/tank/floor", "must be \"continue_slope\" or \"horizontal\""});
   if (spec.base.kind != "particles" && spec.base.kind != "flat")
@@ -143,8 +141,7 @@ ChannelPoint FlumeProfile::to_channel(const Vec3& p_m) const {
     sign_normal += pieces_[best + 1].normal;
     at_vertex = true;
   }
-  const double height =
-      at_vertex ? std::copysign(offset.norm(), offset.dot(sign_normal)) : offset.dot(piece.normal);
+  const double height = at_vertex ? std::copysign(offset.norm(), offset.dot(sign_normal)) : offset.dot(piece.normal);
   return {piece.x_start_m + best_t, height, static_cast<int>(best) - 1};
 }
 

@@ -62,9 +62,9 @@ class FlumeProfile {
 
  private:
   struct Piece {
-    Vec3 start_m;      // upstream end, y = 0
-    Vec3 direction;    // unit, downstream
-    Vec3 normal;       // unit, up out of the bed
+    Vec3 start_m;    // upstream end, y = 0
+    Vec3 direction;  // unit, downstream
+    Vec3 normal;     // unit, up out of the bed
     double length_m;
     double x_start_m;  // curvilinear x of start_m
     double angle_rad;

@@ -22,8 +22,9 @@ FlumeWalls build_flume_walls(const FlumeSpec& spec, const FlumeProfile& profile,
   // Bed of every piece: rectangles sharing their upstream/downstream edges, so no gap at a kink.
   for (int s = kTankSegment; s < n; ++s) {
     const Vec3 start = profile.segment_start_m(s);
-    Wall bed = Wall::rectangle(start - half_width_m * across, profile.segment_length_m(s) * profile.downstream_direction(s),
-                               spec.width_m * across, base_material);
+    Wall bed =
+        Wall::rectangle(start - half_width_m * across, profile.segment_length_m(s) * profile.downstream_direction(s),
+                        spec.width_m * across, base_material);
     bed.name = "bed_" + piece_name(s);
     out.walls.push_back(std::move(bed));
   }
@@ -35,7 +36,7 @@ FlumeWalls build_flume_walls(const FlumeSpec& spec, const FlumeProfile& profile,
   // no overlap (double contact) at a concave one.
   auto edge_direction = [&](int junction) -> Vec3 {  // junction j: upstream end of segment j
     // (j = -1: the back wall's foot, j = 0: the gate, j = n: the open downstream end)
-    if (junction <= 0) return vertical;               // back wall foot and gate
+    if (junction <= 0) return vertical;  // back wall foot and gate
     if (junction >= n) return profile.bed_normal(n - 1);
     return (profile.bed_normal(junction - 1) + profile.bed_normal(junction)).normalized();
   };
@@ -46,12 +47,13 @@ FlumeWalls build_flume_walls(const FlumeSpec& spec, const FlumeProfile& profile,
     const Vec3 e_start = edge_direction(s), e_end = edge_direction(s + 1);
     // Edge lengths: the tank's side walls are as tall as its back wall and gate, measured
     // vertically; a segment's are side_wall_height_m measured normal to its bed.
-    const double h_start_m = s == kTankSegment ? spec.tank.wall_height_m : spec.side_wall_height_m / e_start.dot(normal);
+    const double h_start_m =
+        s == kTankSegment ? spec.tank.wall_height_m : spec.side_wall_height_m / e_start.dot(normal);
     const double h_end_m = s == kTankSegment ? spec.tank.wall_height_m : spec.side_wall_height_m / e_end.dot(normal);
     for (const double side : {-1.0, 1.0}) {
       const Vec3 y = side * half_width_m * across;
-      Wall wall = Wall::quad(start + y, end + y, end + y + h_end_m * e_end, start + y + h_start_m * e_start,
-                             wall_material);
+      Wall wall =
+          Wall::quad(start + y, end + y, end + y + h_end_m * e_end, start + y + h_start_m * e_start, wall_material);
       wall.name = std::string(side < 0.0 ? "side_right_" : "side_left_") + piece_name(s);
       out.walls.push_back(std::move(wall));
     }

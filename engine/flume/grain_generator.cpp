@@ -37,7 +37,8 @@ double sphere_mass_kg(double diameter_m, double density_kg_m3) {
   return density_kg_m3 * std::numbers::pi / 6.0 * diameter_m * diameter_m * diameter_m;
 }
 
-ParticleInit grain_particle(const GeneratedGrain& grain, const Vec3& position_m, const std::vector<SpeciesSpec>& species) {
+ParticleInit grain_particle(const GeneratedGrain& grain, const Vec3& position_m,
+                            const std::vector<SpeciesSpec>& species) {
   ParticleInit p;
   p.position_m = position_m;
   p.radius_m = 0.5 * grain.diameter_m;
@@ -49,8 +50,7 @@ ParticleInit grain_particle(const GeneratedGrain& grain, const Vec3& position_m,
 
 FieldErrors validate_species_for_generation(const std::vector<SpeciesSpec>& species) {
   FieldErrors errors;
-  if (species.size() > std::numeric_limits<std::uint16_t>::max())
-    errors.push_back({"/species", "too many species"});
+  if (species.size() > std::numeric_limits<std::uint16_t>::max()) errors.push_back({"/species", "too many species"});
   for (std::size_t k = 0; k < species.size(); ++k) {
     const SpeciesSpec& s = species[k];
     const std::string at = "/species/" + std::to_string(k);
@@ -70,7 +70,8 @@ FieldErrors validate_species_for_generation(const std::vector<SpeciesSpec>& spec
         sum += sc.mass_fraction;
       }
       if (!s.sieve_classes.empty() && std::abs(sum - 1.0) > 1e-6)
-        errors.push_back({at + "/sieve_classes", "mass fractions must sum to 1 (they sum to " + std::to_string(sum) + ")"});
+        errors.push_back(
+            {at + "/sieve_classes", "mass fractions must sum to 1 (they sum to " + std::to_string(sum) + ")"});
     } else {
       errors.push_back({at + "/distribution", "must be \"uniform\" or \"sieve\""});
     }

@@ -22,7 +22,8 @@ double sphere_mass_kg(double diameter_m, double density_kg_m3);
 
 // The moving particle of a generated grain placed at `position_m`: at rest, its species' density,
 // and the species index as both material and species label.
-ParticleInit grain_particle(const GeneratedGrain& grain, const Vec3& position_m, const std::vector<SpeciesSpec>& species);
+ParticleInit grain_particle(const GeneratedGrain& grain, const Vec3& position_m,
+                            const std::vector<SpeciesSpec>& species);
 
 // Checks what generation needs from each species (pointers "/species/<k>/...").
 FieldErrors validate_species_for_generation(const std::vector<SpeciesSpec>& species);

@@ -61,7 +61,9 @@ class ColumnGrid {
   }
 
  private:
-  std::size_t index(int iu, int ic) const { return static_cast<std::size_t>(iu) * static_cast<std::size_t>(nc_) + static_cast<std::size_t>(ic); }
+  std::size_t index(int iu, int ic) const {
+    return static_cast<std::size_t>(iu) * static_cast<std::size_t>(nc_) + static_cast<std::size_t>(ic);
+  }
   double cell_m_, half_width_m_;
   int nu_, nc_;
   std::vector<std::vector<Entry>> columns_;

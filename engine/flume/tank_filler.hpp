@@ -28,8 +28,8 @@
 namespace scree {
 
 struct TankFillSettings {
-  int trials_per_grain = 8;          // K, footprint positions drawn uniformly per grain
-  int local_trials_per_grain = 16;   // then greedy tries within local_step_fraction x r of the best
+  int trials_per_grain = 8;         // K, footprint positions drawn uniformly per grain
+  int local_trials_per_grain = 16;  // then greedy tries within local_step_fraction x r of the best
   double local_step_fraction = 0.5;
   double gap_fraction = 0.01;  // clearance between grains (and to walls) as a fraction of the radii
   // Where in the floor's rectangle a grain may be dropped: footprint(u, c, clearance) with u from

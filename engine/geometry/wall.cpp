@@ -13,8 +13,7 @@ Wall Wall::triangle(const Vec3& a, const Vec3& b, const Vec3& c, std::uint16_t m
   return w;
 }
 
-Wall Wall::quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
-                std::uint16_t material) {
+Wall Wall::quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, std::uint16_t material) {
   Wall w;
   w.vertex_ = {a, b, c, d};
   w.vertex_count_ = 4;
@@ -58,8 +57,7 @@ FieldErrors Wall::validate(const std::string& pointer) const {
     return errors;
   }
   double size = 0.0;
-  for (std::size_t k = 0; k < vertex_count_; ++k)
-    size = std::max(size, (vertex_[k] - vertex_[0]).norm());
+  for (std::size_t k = 0; k < vertex_count_; ++k) size = std::max(size, (vertex_[k] - vertex_[0]).norm());
   for (std::size_t k = 0; k < vertex_count_; ++k) {
     if (std::abs((vertex_[k] - vertex_[0]).dot(normal_)) > 1e-9 * size) {
       errors.push_back({pointer, "vertices are not coplanar"});

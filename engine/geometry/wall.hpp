@@ -18,11 +18,9 @@ class Wall {
   // A triangle a, b, c.
   static Wall triangle(const Vec3& a, const Vec3& b, const Vec3& c, std::uint16_t material);
   // A rectangle (or any planar convex quadrilateral) with corners in order a, b, c, d.
-  static Wall quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
-                   std::uint16_t material);
+  static Wall quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, std::uint16_t material);
   // A rectangle with a corner, and two perpendicular edge vectors from that corner.
-  static Wall rectangle(const Vec3& corner_m, const Vec3& edge_u_m, const Vec3& edge_v_m,
-                        std::uint16_t material);
+  static Wall rectangle(const Vec3& corner_m, const Vec3& edge_u_m, const Vec3& edge_v_m, std::uint16_t material);
 
   // Empty when the polygon is valid (planar, convex, non-degenerate).
   FieldErrors validate(const std::string& pointer) const;

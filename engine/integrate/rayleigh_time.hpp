@@ -17,7 +17,8 @@ inline constexpr double kMaxRayleighFraction = 0.5;
 
 inline double rayleigh_time_s(double radius_m, double density_kg_m3, const Material& m) {
   const double shear_modulus_pa = m.youngs_modulus_pa / (2.0 * (1.0 + m.poisson_ratio));
-  return std::numbers::pi * radius_m * std::sqrt(density_kg_m3 / shear_modulus_pa) / (0.1631 * m.poisson_ratio + 0.8766);
+  return std::numbers::pi * radius_m * std::sqrt(density_kg_m3 / shear_modulus_pa) /
+         (0.1631 * m.poisson_ratio + 0.8766);
 }
 
 }  // namespace scree

@@ -45,8 +45,7 @@ void CellGrid::build(std::span<const Vec3> points, double min_cell, std::size_t 
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   sorted_.resize(points.size());
   fill_.assign(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < points.size(); ++i)
-    sorted_[fill_[point_cell_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < points.size(); ++i) sorted_[fill_[point_cell_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 std::array<int, 3> CellGrid::cell_of(const Vec3& p) const {

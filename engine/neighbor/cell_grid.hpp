@@ -22,8 +22,8 @@ class CellGrid {
   std::array<int, 3> cell_of(const Vec3& p) const;
   std::size_t linear(int cx, int cy, int cz) const {
     return static_cast<std::size_t>(cx) +
-           static_cast<std::size_t>(nx_) * (static_cast<std::size_t>(cy) +
-                                            static_cast<std::size_t>(ny_) * static_cast<std::size_t>(cz));
+           static_cast<std::size_t>(nx_) *
+               (static_cast<std::size_t>(cy) + static_cast<std::size_t>(ny_) * static_cast<std::size_t>(cz));
   }
   // Indices of the points in a cell.
   std::span<const std::uint32_t> cell(std::size_t linear_index) const {

@@ -6,8 +6,8 @@
 
 namespace scree {
 
-void FixedParticleIndex::build(std::span<const Vec3> points, std::span<const double> radii,
-                               double max_moving_radius_m, double skin_m) {
+void FixedParticleIndex::build(std::span<const Vec3> points, std::span<const double> radii, double max_moving_radius_m,
+                               double skin_m) {
   max_radius_m_ = 0.0;
   for (double r : radii) max_radius_m_ = std::max(max_radius_m_, r);
   cell_size_m_ = std::max(max_moving_radius_m + max_radius_m_ + skin_m, 1e-6);

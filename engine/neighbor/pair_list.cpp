@@ -11,8 +11,7 @@ namespace scree {
 namespace {
 
 // Owner rule: i lists j if j is fixed, or j is a smaller moving particle (ties: higher index).
-inline bool owns(std::size_t i, std::size_t j, std::size_t moving_count,
-                 std::span<const double> radius) {
+inline bool owns(std::size_t i, std::size_t j, std::size_t moving_count, std::span<const double> radius) {
   if (j == i) return false;
   if (j >= moving_count) return true;
   return radius[j] < radius[i] || (radius[j] == radius[i] && j > i);

@@ -17,9 +17,9 @@
 namespace scree {
 
 struct PairList {
-  std::vector<std::uint32_t> owner, partner;     // pair k = (owner[k], partner[k])
-  std::vector<std::uint32_t> owner_start;        // moving i owns pairs [owner_start[i], owner_start[i+1])
-  std::vector<std::uint32_t> partner_start;      // moving j is partner in partner_pairs[partner_start[j] ..)
+  std::vector<std::uint32_t> owner, partner;  // pair k = (owner[k], partner[k])
+  std::vector<std::uint32_t> owner_start;     // moving i owns pairs [owner_start[i], owner_start[i+1])
+  std::vector<std::uint32_t> partner_start;   // moving j is partner in partner_pairs[partner_start[j] ..)
   std::vector<std::uint32_t> partner_pairs;
   // partner_slot[k] = q with partner_pairs[q] == k for a moving partner (unused for a fixed one):
   // the contact loop writes the partner's share of pair k at q, so that each particle gathers its

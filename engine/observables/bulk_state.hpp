@@ -1,7 +1,7 @@
 #pragma once
 // The series' whole-sample quantities from the simulation's diagnostics.
 #include "observables/series_recorder.hpp"
-#include "simulation.hpp"
+#include "simulation/simulation.hpp"
 
 namespace scree {
 

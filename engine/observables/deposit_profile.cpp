@@ -10,8 +10,7 @@ namespace {
 
 // 100 * cumulative / total, where total is the sum of the same terms in the same order, so the
 // last value is exactly 100 when nothing lies downstream. Empty when there is no mass.
-std::vector<double> cumulative_percent(double upstream_kg, const std::vector<double>& bins_kg,
-                                       double downstream_kg) {
+std::vector<double> cumulative_percent(double upstream_kg, const std::vector<double>& bins_kg, double downstream_kg) {
   double total_kg = upstream_kg;
   for (const double m : bins_kg) total_kg += m;
   total_kg += downstream_kg;

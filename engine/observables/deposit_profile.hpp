@@ -18,8 +18,8 @@ namespace scree {
 inline constexpr double kDepositBinWidthM = 0.2;  // the paper's measurement spacing (m)
 
 struct DepositProfile {
-  std::vector<double> bin_edges_m;  // n + 1 edges (m); empty when the sample is empty
-  std::vector<double> mass_all_kg;  // n values (kg)
+  std::vector<double> bin_edges_m;                   // n + 1 edges (m); empty when the sample is empty
+  std::vector<double> mass_all_kg;                   // n values (kg)
   std::vector<std::vector<double>> mass_species_kg;  // [species id][bin] (kg)
   // n values (%) for all grains; empty when there is no mass.
   std::vector<double> cumulative_all_percent;

@@ -17,10 +17,10 @@
 namespace scree {
 
 struct Front {
-  double front_x_m = 0.0;         // x of the last connected grain (m)
+  double front_x_m = 0.0;           // x of the last connected grain (m)
   std::size_t isolated_grains = 0;  // grains beyond the front
-  double isolated_mass_kg = 0.0;  // their mass (kg)
-  double gap_tolerance_m = 0.0;   // the tolerance used (m)
+  double isolated_mass_kg = 0.0;    // their mass (kg)
+  double gap_tolerance_m = 0.0;     // the tolerance used (m)
 };
 
 // Twice the largest grain diameter of the sample (m); 0 for an empty sample.
@@ -31,7 +31,6 @@ std::optional<Front> find_front(const MassAlongX& grains, std::optional<double> 
 std::optional<Front> find_front(const GrainSample& sample, std::optional<double> gap_tolerance_m = std::nullopt);
 
 // The front position alone (for time series): find_front(...)->front_x_m.
-std::optional<double> front_position(const GrainSample& sample,
-                                     std::optional<double> gap_tolerance_m = std::nullopt);
+std::optional<double> front_position(const GrainSample& sample, std::optional<double> gap_tolerance_m = std::nullopt);
 
 }  // namespace scree

@@ -15,13 +15,13 @@
 namespace scree {
 
 struct GrainSample {
-  std::span<const double> x_m;         // along the bed (m)
-  std::span<const double> height_m;    // centre above the bed, bed-normal (m)
-  std::span<const double> mass_kg;     // (kg), > 0
-  std::span<const double> radius_m;    // (m), > 0
-  std::span<const double> speed_m_s;   // |v| (m/s)
-  std::span<const std::uint16_t> species;     // index into species_names
-  std::span<const std::uint8_t> in_contact;   // 1 if touching any grain, base sphere or wall
+  std::span<const double> x_m;               // along the bed (m)
+  std::span<const double> height_m;          // centre above the bed, bed-normal (m)
+  std::span<const double> mass_kg;           // (kg), > 0
+  std::span<const double> radius_m;          // (m), > 0
+  std::span<const double> speed_m_s;         // |v| (m/s)
+  std::span<const std::uint16_t> species;    // index into species_names
+  std::span<const std::uint8_t> in_contact;  // 1 if touching any grain, base sphere or wall
   // Optional: along-channel (downstream) velocity component (m/s); empty when not needed.
   // Required by the station velocity and force (stations.hpp).
   std::span<const double> velocity_x_m_s;
@@ -36,8 +36,8 @@ struct GrainSample {
   // and every species id names a species. A sample that fails this is a programmer error.
   bool consistent() const {
     const std::size_t n = size();
-    if (height_m.size() != n || mass_kg.size() != n || radius_m.size() != n ||
-        speed_m_s.size() != n || species.size() != n || in_contact.size() != n)
+    if (height_m.size() != n || mass_kg.size() != n || radius_m.size() != n || speed_m_s.size() != n ||
+        species.size() != n || in_contact.size() != n)
       return false;
     if (!velocity_x_m_s.empty() && velocity_x_m_s.size() != n) return false;
     for (const std::uint16_t s : species)

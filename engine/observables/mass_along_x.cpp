@@ -27,8 +27,8 @@ MassAlongX sort_mass_along_x(const GrainSample& sample) {
 double mass_quantile_x_m(const MassAlongX& grains, double fraction) {
   assert(grains.size() > 0 && grains.total_mass_kg > 0.0);
   const double target_kg = std::clamp(fraction, 0.0, 1.0) * grains.total_mass_kg;
-  double before_kg = 0.0;            // mass upstream of grain k
-  double previous_mid_kg = 0.0;      // midpoint cumulative mass of grain k - 1
+  double before_kg = 0.0;        // mass upstream of grain k
+  double previous_mid_kg = 0.0;  // midpoint cumulative mass of grain k - 1
   for (std::size_t k = 0; k < grains.size(); ++k) {
     const double mid_kg = before_kg + 0.5 * grains.mass_kg[k];
     if (mid_kg >= target_kg) {

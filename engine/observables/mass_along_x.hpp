@@ -12,7 +12,7 @@ struct MassAlongX {
   std::vector<double> x_m;      // ascending (m)
   std::vector<double> mass_kg;  // of the grain at the same position (kg)
   double total_mass_kg = 0.0;
-  double max_radius_m = 0.0;    // largest grain radius of the sample (m)
+  double max_radius_m = 0.0;  // largest grain radius of the sample (m)
 
   std::size_t size() const { return x_m.size(); }
 };

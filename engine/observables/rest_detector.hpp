@@ -22,7 +22,7 @@ struct RestCheck {
   double time_s = 0.0;
   double quantile_speed_m_s = 0.0;  // the rule's quantile (max_speed: the maximum)
   double max_speed_m_s = 0.0;
-  bool still = false;               // this check met the speed test
+  bool still = false;  // this check met the speed test
 };
 
 class RestDetector {

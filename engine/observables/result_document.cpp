@@ -17,7 +17,7 @@ json optional_numbers(const std::vector<std::optional<double>>& values) {
 
 json runout_json(const std::optional<Runout>& runout) {
   if (!runout)
-    return {{"front_x_m", nullptr}, {"x95_m", nullptr},           {"x99_m", nullptr},
+    return {{"front_x_m", nullptr}, {"x95_m", nullptr},        {"x99_m", nullptr},
             {"isolated_grains", 0}, {"isolated_mass_kg", 0.0}, {"gap_tolerance_m", nullptr}};
   return {{"front_x_m", runout->front_x_m},
           {"x95_m", runout->x95_m},
@@ -34,8 +34,7 @@ json deposit_json(const DepositProfile& deposit, const std::vector<std::string>&
   for (std::size_t s = 0; s < names.size(); ++s) {
     assert(names[s] != "all" && !mass.contains(names[s]));  // the spec validator guarantees it
     mass[names[s]] = deposit.mass_species_kg[s];
-    if (!deposit.cumulative_species_percent[s].empty())
-      cumulative[names[s]] = deposit.cumulative_species_percent[s];
+    if (!deposit.cumulative_species_percent[s].empty()) cumulative[names[s]] = deposit.cumulative_species_percent[s];
   }
   return {{"bin_edges_m", deposit.bin_edges_m},
           {"mass_kg", mass},

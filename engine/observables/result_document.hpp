@@ -21,10 +21,10 @@ enum class EndedBy { at_rest, end_time };
 std::string_view to_string(EndedBy ended_by);
 
 struct RunStats {
-  std::size_t particles_moving = 0;  // moving grains at the end
-  std::size_t particles_fixed = 0;   // base spheres
-  std::size_t particles_lost = 0;    // grains removed (left the flume)
-  double lost_mass_kg = 0.0;         // their mass (kg)
+  std::size_t particles_moving = 0;             // moving grains at the end
+  std::size_t particles_fixed = 0;              // base spheres
+  std::size_t particles_lost = 0;               // grains removed (left the flume)
+  double lost_mass_kg = 0.0;                    // their mass (kg)
   std::vector<double> lost_mass_by_species_kg;  // the same per species id (kg)
   std::uint64_t steps = 0;
   double time_step_s = 0.0;           // (s)
@@ -34,11 +34,11 @@ struct RunStats {
   double simulated_time_s = 0.0;      // simulated time after the gate opened (s)
   int threads = 1;
   EndedBy ended_by = EndedBy::end_time;
-  bool settle_at_rest = false;               // settling met its rest test (else it hit its time limit)
+  bool settle_at_rest = false;  // settling met its rest test (else it hit its time limit)
   // Where the settled tank came from: "settled" (this run), "cache" (a cached tank of the same
   // settling inputs: the same bits), "state" (a state file given by the caller).
   std::string tank_source = "settled";
-  std::optional<double> resumed_at_s;        // flow time of the checkpoint this run resumed from (s)
+  std::optional<double> resumed_at_s;  // flow time of the checkpoint this run resumed from (s)
   // At the last check of the flow: the rest rule's speed quantile and the fastest grain (m/s), and
   // the mean kinetic energy per grain (J), so a user can judge how still "at rest" was.
   double final_quantile_speed_m_s = 0.0;
@@ -47,9 +47,9 @@ struct RunStats {
 };
 
 struct ResultDocument {
-  std::vector<std::string> species_names;  // index = species id; unique, none named "all"
-  std::optional<Runout> runout;            // empty when no grain is left
-  DepositProfile deposit;                  // of the final state
+  std::vector<std::string> species_names;       // index = species id; unique, none named "all"
+  std::optional<Runout> runout;                 // empty when no grain is left
+  DepositProfile deposit;                       // of the final state
   std::optional<SegregationIndex> segregation;  // final α, when defined
   Series series;
   RunStats stats;

@@ -26,11 +26,11 @@ namespace scree {
 inline constexpr double kSegregationBinWidthM = 0.5;  // the paper's bin width (m)
 
 struct SegregationBin {
-  double x_center_m = 0.0;    // bin centre (m)
-  double thickness_m = 0.0;   // h_i (m)
-  double c_large = 0.0;       // C_L^i (dimensionless)
-  double c_small = 0.0;       // C_S^i (dimensionless)
-  double alpha = 0.0;         // α^i (dimensionless)
+  double x_center_m = 0.0;   // bin centre (m)
+  double thickness_m = 0.0;  // h_i (m)
+  double c_large = 0.0;      // C_L^i (dimensionless)
+  double c_small = 0.0;      // C_S^i (dimensionless)
+  double alpha = 0.0;        // α^i (dimensionless)
 };
 
 struct SegregationIndex {

@@ -34,8 +34,7 @@ void SeriesRecorder::record(double t_s, const BulkState& bulk, const GrainSample
   row.front_x_m = front_position(sample, settings_.gap_tolerance_m);
   if (settings_.segregation) {
     if (const auto alpha = segregation_index(sample, settings_.segregation->large_species,
-                                             settings_.segregation->small_species,
-                                             settings_.segregation_bin_width_m)) {
+                                             settings_.segregation->small_species, settings_.segregation_bin_width_m)) {
       row.segregation_alpha_mean = alpha->mean;
       row.segregation_alpha_std = alpha->std;
     }
@@ -65,9 +64,9 @@ void SeriesRecorder::append(const SeriesRow& row, std::span<const StationReading
 
 void SeriesRecorder::resume(Series recorded) {
   if (recorded.stations.size() != settings_.station_x_m.size())
-    throw InvalidInput(FieldErrors{{"/series/stations", "the recording has " + std::to_string(recorded.stations.size()) +
-                                                            " stations, the run " +
-                                                            std::to_string(settings_.station_x_m.size())}});
+    throw InvalidInput(
+        FieldErrors{{"/series/stations", "the recording has " + std::to_string(recorded.stations.size()) +
+                                             " stations, the run " + std::to_string(settings_.station_x_m.size())}});
   series_ = std::move(recorded);
 }
 

@@ -32,9 +32,9 @@ struct SegregationPair {
 struct SeriesSettings {
   std::vector<double> station_x_m;  // station positions (m)
   StationSettings station;
-  std::optional<SegregationPair> segregation;  // empty: α is never computed
+  std::optional<SegregationPair> segregation;              // empty: α is never computed
   double segregation_bin_width_m = kSegregationBinWidthM;  // (m)
-  std::optional<double> gap_tolerance_m;  // front gap tolerance (m); empty: 2 x largest diameter
+  std::optional<double> gap_tolerance_m;                   // front gap tolerance (m); empty: 2 x largest diameter
 
   FieldErrors validate(const std::string& pointer_prefix = "") const;
 };
@@ -48,11 +48,11 @@ struct SeriesRow {
 };
 
 struct StationSeries {
-  double x_m = 0.0;  // (m)
-  std::vector<double> t_s;                            // (s)
-  std::vector<double> depth_m;                        // (m)
-  std::vector<std::optional<double>> velocity_m_s;    // (m/s)
-  std::vector<std::optional<double>> force_n_per_m;   // (N/m)
+  double x_m = 0.0;                                  // (m)
+  std::vector<double> t_s;                           // (s)
+  std::vector<double> depth_m;                       // (m)
+  std::vector<std::optional<double>> velocity_m_s;   // (m/s)
+  std::vector<std::optional<double>> force_n_per_m;  // (N/m)
 };
 
 // Columns of equal length, one entry per recorded time.
@@ -61,7 +61,7 @@ struct Series {
   std::vector<double> kinetic_energy_mean_j;  // (J)
   std::vector<double> coordination_number;
   std::vector<double> coordination_number_all;
-  std::vector<std::optional<double>> front_x_m;               // (m)
+  std::vector<std::optional<double>> front_x_m;  // (m)
   std::vector<std::optional<double>> segregation_alpha_mean;
   std::vector<std::optional<double>> segregation_alpha_std;
   std::vector<StationSeries> stations;  // one per station, in settings order

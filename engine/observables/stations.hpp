@@ -39,13 +39,13 @@ struct StationSettings {
 };
 
 struct StationReading {
-  double x_m = 0.0;                          // station position (m)
-  std::size_t grains = 0;                    // grains in the window
-  double depth_m = 0.0;                      // h (m)
-  std::optional<double> velocity_m_s;        // u (m/s); empty without grains or velocity_x
-  std::optional<double> force_n_per_m;       // F' (N/m); empty without velocity_x
+  double x_m = 0.0;                             // station position (m)
+  std::size_t grains = 0;                       // grains in the window
+  double depth_m = 0.0;                         // h (m)
+  std::optional<double> velocity_m_s;           // u (m/s); empty without grains or velocity_x
+  std::optional<double> force_n_per_m;          // F' (N/m); empty without velocity_x
   std::optional<double> dynamic_force_n_per_m;  // Σ m v_x² / (L W) (N/m); empty without velocity_x
-  double static_force_n_per_m = 0.0;         // K g_n Σ m height / (L W) (N/m)
+  double static_force_n_per_m = 0.0;            // K g_n Σ m height / (L W) (N/m)
 };
 
 // Precondition: sample.consistent(), settings.validate() is empty.

@@ -14,8 +14,7 @@ FieldErrors validate_particle(const ParticleInit& p, const std::string& prefix) 
     errors.push_back({prefix + "/density_kg_m3", "must be a finite number > 0"});
   if (!p.position_m.allFinite()) errors.push_back({prefix + "/position_m", "must be finite"});
   if (!p.velocity_m_s.allFinite()) errors.push_back({prefix + "/velocity_m_s", "must be finite"});
-  if (!p.angular_velocity_rad_s.allFinite())
-    errors.push_back({prefix + "/angular_velocity_rad_s", "must be finite"});
+  if (!p.angular_velocity_rad_s.allFinite()) errors.push_back({prefix + "/angular_velocity_rad_s", "must be finite"});
   return errors;
 }
 
@@ -110,26 +109,27 @@ std::size_t ParticleStore::remove_moving(std::span<const std::uint8_t> remove_fl
 }
 
 ParticleArrays ParticleStore::arrays() const {
-  return ParticleArrays{moving_count_,  next_id_,     position_m_,         velocity_m_s_,
-                        angular_velocity_rad_s_, force_n_, torque_n_m_, radius_m_,
-                        mass_kg_,       inverse_mass_per_kg_, inertia_kg_m2_, inverse_inertia_per_kg_m2_,
-                        material_,      species_,     id_};
+  return ParticleArrays{
+      moving_count_, next_id_,  position_m_, velocity_m_s_,        angular_velocity_rad_s_, force_n_,
+      torque_n_m_,   radius_m_, mass_kg_,    inverse_mass_per_kg_, inertia_kg_m2_,          inverse_inertia_per_kg_m2_,
+      material_,     species_,  id_};
 }
 
 ParticleStore ParticleStore::from_arrays(ParticleArrays a) {
   const std::size_t n = a.radius_m.size();
-  const bool sizes_agree = a.position_m.size() == n && a.velocity_m_s.size() == n && a.angular_velocity_rad_s.size() == n &&
-                           a.force_n.size() == n && a.torque_n_m.size() == n && a.mass_kg.size() == n &&
-                           a.inverse_mass_per_kg.size() == n && a.inertia_kg_m2.size() == n &&
-                           a.inverse_inertia_per_kg_m2.size() == n && a.material.size() == n &&
-                           a.species.size() == n && a.id.size() == n;
+  const bool sizes_agree = a.position_m.size() == n && a.velocity_m_s.size() == n &&
+                           a.angular_velocity_rad_s.size() == n && a.force_n.size() == n && a.torque_n_m.size() == n &&
+                           a.mass_kg.size() == n && a.inverse_mass_per_kg.size() == n && a.inertia_kg_m2.size() == n &&
+                           a.inverse_inertia_per_kg_m2.size() == n && a.material.size() == n && a.species.size() == n &&
+                           a.id.size() == n;
   if (!sizes_agree || a.moving_count > n)
     throw InvalidInput(FieldErrors{{"/particles", "the snapshot's particle arrays differ in length"}});
   for (std::size_t i = 0; i < n; ++i) {
     if (!a.position_m[i].allFinite() || !a.velocity_m_s[i].allFinite() || !a.angular_velocity_rad_s[i].allFinite() ||
         !a.force_n[i].allFinite() || !a.torque_n_m[i].allFinite() || !(a.radius_m[i] > 0.0) || !(a.mass_kg[i] > 0.0) ||
         !std::isfinite(a.radius_m[i]) || !std::isfinite(a.mass_kg[i]) || a.id[i] >= a.next_id)
-      throw InvalidInput(FieldErrors{{"/particles/" + std::to_string(i), "not a finite particle of positive size and mass"}});
+      throw InvalidInput(
+          FieldErrors{{"/particles/" + std::to_string(i), "not a finite particle of positive size and mass"}});
   }
   ParticleStore s;
   s.moving_count_ = a.moving_count;

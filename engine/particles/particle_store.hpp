@@ -95,8 +95,7 @@ class ParticleStore {
   std::size_t moving_count_ = 0;
   ParticleId next_id_ = 0;
   std::vector<Vec3> position_m_, velocity_m_s_, angular_velocity_rad_s_, force_n_, torque_n_m_;
-  std::vector<double> radius_m_, mass_kg_, inverse_mass_per_kg_, inertia_kg_m2_,
-      inverse_inertia_per_kg_m2_;
+  std::vector<double> radius_m_, mass_kg_, inverse_mass_per_kg_, inertia_kg_m2_, inverse_inertia_per_kg_m2_;
   std::vector<std::uint16_t> material_, species_;
   std::vector<ParticleId> id_;
   std::vector<std::uint8_t> permute_done_;  // scratch of permute_moving (kept: no allocation per sort)

@@ -20,8 +20,8 @@ int decimals_for_step(double step) {
   return exponent >= 0.0 ? 0 : static_cast<int>(-exponent);
 }
 
-AxisLayout linear_axis(double lo, double hi, std::optional<double> fixed_min,
-                       std::optional<double> fixed_max, int target_ticks) {
+AxisLayout linear_axis(double lo, double hi, std::optional<double> fixed_min, std::optional<double> fixed_max,
+                       int target_ticks) {
   if (fixed_min) lo = *fixed_min;
   if (fixed_max) hi = *fixed_max;
   if (!std::isfinite(lo) || !std::isfinite(hi)) {
@@ -56,10 +56,15 @@ AxisLayout linear_axis(double lo, double hi, std::optional<double> fixed_min,
   return axis;
 }
 
-AxisLayout log_axis(double lo, double hi, std::optional<double> fixed_min,
-                    std::optional<double> fixed_max) {
-  if (fixed_min && *fixed_min > 0.0) lo = *fixed_min; else fixed_min.reset();
-  if (fixed_max && *fixed_max > 0.0) hi = *fixed_max; else fixed_max.reset();
+AxisLayout log_axis(double lo, double hi, std::optional<double> fixed_min, std::optional<double> fixed_max) {
+  if (fixed_min && *fixed_min > 0.0)
+    lo = *fixed_min;
+  else
+    fixed_min.reset();
+  if (fixed_max && *fixed_max > 0.0)
+    hi = *fixed_max;
+  else
+    fixed_max.reset();
   if (!(lo > 0.0) || !std::isfinite(lo)) lo = nan();
   if (!(hi > 0.0) || !std::isfinite(hi)) hi = nan();
   if (std::isnan(lo) && std::isnan(hi)) {
@@ -75,7 +80,10 @@ AxisLayout log_axis(double lo, double hi, std::optional<double> fixed_min,
   if (!fixed_min) lo_exp = std::floor(lo_exp + kRelativeTolerance);
   if (!fixed_max) hi_exp = std::ceil(hi_exp - kRelativeTolerance);
   if (hi_exp - lo_exp < kRelativeTolerance) {
-    if (fixed_max && !fixed_min) lo_exp = hi_exp - 1.0; else hi_exp = lo_exp + 1.0;
+    if (fixed_max && !fixed_min)
+      lo_exp = hi_exp - 1.0;
+    else
+      hi_exp = lo_exp + 1.0;
   }
   AxisLayout axis;
   axis.scale = Scale::log10;
@@ -109,13 +117,19 @@ double nice_number(double x, bool round) {
   const double fraction = x / power;
   double nice = 10.0;
   if (round) {
-    if (fraction < 1.5) nice = 1.0;
-    else if (fraction < 3.0) nice = 2.0;
-    else if (fraction < 7.0) nice = 5.0;
+    if (fraction < 1.5)
+      nice = 1.0;
+    else if (fraction < 3.0)
+      nice = 2.0;
+    else if (fraction < 7.0)
+      nice = 5.0;
   } else {
-    if (fraction <= 1.0 + kRelativeTolerance) nice = 1.0;
-    else if (fraction <= 2.0 + kRelativeTolerance) nice = 2.0;
-    else if (fraction <= 5.0 + kRelativeTolerance) nice = 5.0;
+    if (fraction <= 1.0 + kRelativeTolerance)
+      nice = 1.0;
+    else if (fraction <= 2.0 + kRelativeTolerance)
+      nice = 2.0;
+    else if (fraction <= 5.0 + kRelativeTolerance)
+      nice = 5.0;
   }
   return nice * power;
 }
@@ -128,9 +142,7 @@ double AxisLayout::fraction(double value) const {
   return (value - min) / (max - min);
 }
 
-bool AxisLayout::accepts(double value) const {
-  return std::isfinite(value) && (scale == Scale::linear || value > 0.0);
-}
+bool AxisLayout::accepts(double value) const { return std::isfinite(value) && (scale == Scale::linear || value > 0.0); }
 
 AxisLayout make_axis(Scale scale, double data_min, double data_max, std::optional<double> fixed_min,
                      std::optional<double> fixed_max, int target_ticks) {

@@ -38,8 +38,7 @@ double nice_number(double x, bool round);
 // to a tick. Log10: the free ends widened to whole decades, a major tick at each power of ten
 // (every n-th power when there are more than 8 decades), minor ticks at 2..9 × 10^k when the
 // axis spans at most 4 decades. Degenerate ranges widen to a unit interval (a decade).
-AxisLayout make_axis(Scale scale, double data_min, double data_max,
-                     std::optional<double> fixed_min = std::nullopt,
+AxisLayout make_axis(Scale scale, double data_min, double data_max, std::optional<double> fixed_min = std::nullopt,
                      std::optional<double> fixed_max = std::nullopt, int target_ticks = 6);
 
 }  // namespace scree::svg

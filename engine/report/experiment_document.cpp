@@ -15,8 +15,10 @@ void parse_one(const nlohmann::json& object, const std::string& at, ExperimentPa
   }
   Experiment experiment;
   if (object.contains("name")) {
-    if (object["name"].is_string()) experiment.name = object["name"].get<std::string>();
-    else parse.errors.push_back({at + "/name", "must be a string"});
+    if (object["name"].is_string())
+      experiment.name = object["name"].get<std::string>();
+    else
+      parse.errors.push_back({at + "/name", "must be a string"});
   }
   if (object.contains("species")) {
     const nlohmann::json& species = object["species"];
@@ -26,7 +28,8 @@ void parse_one(const nlohmann::json& object, const std::string& at, ExperimentPa
     for (std::size_t i = 0; valid && i < species.size(); ++i) {
       const nlohmann::json& s = species[i];
       const std::string where = at + "/species/" + std::to_string(i);
-      if (!s.is_object() || !s.contains("mass_kg") || !s["mass_kg"].is_number() || !(s["mass_kg"].get<double>() >= 0.0)) {
+      if (!s.is_object() || !s.contains("mass_kg") || !s["mass_kg"].is_number() ||
+          !(s["mass_kg"].get<double>() >= 0.0)) {
         parse.errors.push_back({where + "/mass_kg", "must be a mass >= 0 (kg)"});
         valid = false;
         break;
@@ -37,8 +40,10 @@ void parse_one(const nlohmann::json& object, const std::string& at, ExperimentPa
     if (valid && total_kg > 0.0) experiment.mass_fraction_large = large_kg / total_kg;
   }
   if (object.contains("runout_m")) {
-    if (object["runout_m"].is_number()) experiment.runout_m = object["runout_m"].get<double>();
-    else parse.errors.push_back({at + "/runout_m", "must be a number (m)"});
+    if (object["runout_m"].is_number())
+      experiment.runout_m = object["runout_m"].get<double>();
+    else
+      parse.errors.push_back({at + "/runout_m", "must be a number (m)"});
   }
   const auto deposit = object.find("deposit");
   if (deposit == object.end() || !deposit->is_object()) {
@@ -60,7 +65,8 @@ void parse_one(const nlohmann::json& object, const std::string& at, ExperimentPa
   }
   const auto curves = deposit->find("cumulative_percent");
   if (curves == deposit->end() || !curves->is_object() || curves->empty()) {
-    parse.errors.push_back({at + "/deposit/cumulative_percent", "must be an object of curves (\"all\", species names)"});
+    parse.errors.push_back(
+        {at + "/deposit/cumulative_percent", "must be an object of curves (\"all\", species names)"});
     return;
   }
   for (const auto& [key, values] : curves->items()) {
@@ -74,8 +80,10 @@ void parse_one(const nlohmann::json& object, const std::string& at, ExperimentPa
     }
     svg::Values curve;
     for (const nlohmann::json& v : values) {
-      if (v.is_null()) curve.push_back(std::nullopt);
-      else if (v.is_number()) curve.push_back(v.get<double>());
+      if (v.is_null())
+        curve.push_back(std::nullopt);
+      else if (v.is_number())
+        curve.push_back(v.get<double>());
       else {
         parse.errors.push_back({where, "values must be numbers (%) or null"});
         break;
@@ -91,7 +99,8 @@ void parse_one(const nlohmann::json& object, const std::string& at, ExperimentPa
 ExperimentParse parse_experiments(const nlohmann::json& document) {
   ExperimentParse parse;
   if (document.is_array()) {
-    for (std::size_t i = 0; i < document.size(); ++i) parse_one(document[i], std::string("/").append(std::to_string(i)), parse);
+    for (std::size_t i = 0; i < document.size(); ++i)
+      parse_one(document[i], std::string("/").append(std::to_string(i)), parse);
   } else {
     parse_one(document, "", parse);
   }

@@ -21,9 +21,9 @@ namespace scree::report {
 
 struct Experiment {
   std::string name;
-  std::optional<double> mass_fraction_large;  // Φ_L (0..1), from species masses
-  std::optional<double> runout_m;             // measured runout (m)
-  std::vector<double> x_m;                    // (m)
+  std::optional<double> mass_fraction_large;              // Φ_L (0..1), from species masses
+  std::optional<double> runout_m;                         // measured runout (m)
+  std::vector<double> x_m;                                // (m)
   std::map<std::string, svg::Values> cumulative_percent;  // key "all" or a species name (%)
 };
 

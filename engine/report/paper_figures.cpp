@@ -29,8 +29,8 @@ void add_cumulative_curve(const ResultCase& c, std::size_t index, const Cumulati
   const auto isolated = number_at(c.document, "/runout/isolated_grains");
   std::size_t split = curve.x_m.size();
   if (front_m && isolated && *isolated > 0.0)
-    split = static_cast<std::size_t>(std::find_if(curve.x_m.begin(), curve.x_m.end(),
-                                                  [&](double x) { return x >= *front_m; }) - curve.x_m.begin());
+    split = static_cast<std::size_t>(
+        std::find_if(curve.x_m.begin(), curve.x_m.end(), [&](double x) { return x >= *front_m; }) - curve.x_m.begin());
   svg::Values solid = curve.percent, dashed(curve.percent.size());
   for (std::size_t i = 0; i < curve.percent.size(); ++i) {
     if (i > split) solid[i] = std::nullopt;
@@ -43,8 +43,8 @@ void add_cumulative_curve(const ResultCase& c, std::size_t index, const Cumulati
   }
 }
 
-void add_measured(const std::vector<ResultCase>& cases, const std::vector<Experiment>& measured,
-                  const std::string& key, svg::Panel& panel) {
+void add_measured(const std::vector<ResultCase>& cases, const std::vector<Experiment>& measured, const std::string& key,
+                  svg::Panel& panel) {
   static constexpr std::array<svg::Marker, 5> kMarkers{svg::Marker::circle, svg::Marker::square, svg::Marker::triangle,
                                                        svg::Marker::diamond, svg::Marker::plus};
   for (std::size_t e = 0; e < measured.size(); ++e) {
@@ -54,15 +54,19 @@ void add_measured(const std::vector<ResultCase>& cases, const std::vector<Experi
     std::string color = "#000000";
     for (std::size_t c = 0; c < cases.size(); ++c) {
       const auto phi = large_mass_fraction(cases[c].document);
-      if (phi && experiment.mass_fraction_large && std::abs(*phi - *experiment.mass_fraction_large) < kPhiMatchTolerance) {
+      if (phi && experiment.mass_fraction_large &&
+          std::abs(*phi - *experiment.mass_fraction_large) < kPhiMatchTolerance) {
         color = case_color(c);
         break;
       }
     }
     std::string label = "measured";
-    if (!experiment.name.empty()) label += ": " + experiment.name;
-    else if (experiment.mass_fraction_large) label += " (Φ_L = " + format_percent(100.0 * *experiment.mass_fraction_large) + " %)";
-    svg::Series series = svg::scatter(std::move(label), experiment.x_m, curve->second, kMarkers[e % kMarkers.size()], color);
+    if (!experiment.name.empty())
+      label += ": " + experiment.name;
+    else if (experiment.mass_fraction_large)
+      label += " (Φ_L = " + format_percent(100.0 * *experiment.mass_fraction_large) + " %)";
+    svg::Series series =
+        svg::scatter(std::move(label), experiment.x_m, curve->second, kMarkers[e % kMarkers.size()], color);
     series.style.marker_filled = false;
     panel.series.push_back(std::move(series));
   }
@@ -141,7 +145,8 @@ svg::Figure coordination_figure(const std::vector<ResultCase>& cases) {
       svg::Values z = values_at(cases[c].document, pointer);
       for (const auto& v : z)
         if (v) max_z = std::max(max_z, *v);
-      panel.series.push_back(svg::line(cases[c].label, numbers_at(cases[c].document, "/series/t_s"), std::move(z), style));
+      panel.series.push_back(
+          svg::line(cases[c].label, numbers_at(cases[c].document, "/series/t_s"), std::move(z), style));
     }
     figure.panels.push_back(std::move(panel));
   }
@@ -247,14 +252,16 @@ svg::Figure runout_figure(const std::vector<ResultCase>& cases, const std::vecto
 
 std::vector<NamedFigure> paper_figures(const std::vector<ResultCase>& cases, const std::vector<Experiment>& measured) {
   std::vector<NamedFigure> figures;
-  figures.push_back({"fig4a_cumulative_all",
-                     "Cumulative mass percentage of all grains along the channel (paper Fig. 4, left); dashed: beyond the "
-                     "front, where only isolated grains lie.",
-                     cumulative_mass_figure(cases, {"all"}, measured, "Deposit: cumulative mass, all grains")});
+  figures.push_back(
+      {"fig4a_cumulative_all",
+       "Cumulative mass percentage of all grains along the channel (paper Fig. 4, left); dashed: beyond the "
+       "front, where only isolated grains lie.",
+       cumulative_mass_figure(cases, {"all"}, measured, "Deposit: cumulative mass, all grains")});
   figures.back().figure.id_prefix = "cum-all";
-  figures.push_back({"fig4b_cumulative_species",
-                     "Cumulative mass percentage of the large and of the small grains (paper Fig. 4, right).",
-                     cumulative_mass_figure(cases, {"large", "small"}, measured, "Deposit: cumulative mass per species")});
+  figures.push_back(
+      {"fig4b_cumulative_species",
+       "Cumulative mass percentage of the large and of the small grains (paper Fig. 4, right).",
+       cumulative_mass_figure(cases, {"large", "small"}, measured, "Deposit: cumulative mass per species")});
   figures.back().figure.id_prefix = "cum-species";
   figures.push_back({"fig5_kinetic_energy", "Mean kinetic energy per moving grain, log scale (paper Fig. 5).",
                      kinetic_energy_figure(cases)});

@@ -61,7 +61,8 @@ std::string emptied_note(const ResultCase& c) {
   const auto moving = number_at(c.document, "/stats/particles_moving");
   const auto lost = number_at(c.document, "/stats/particles_lost");
   if (moving && *moving == 0.0)
-    return " (no grain left in the flume at the end" + (lost ? ", " + fixed(*lost, 0) + " ran off" : std::string()) + ")";
+    return " (no grain left in the flume at the end" + (lost ? ", " + fixed(*lost, 0) + " ran off" : std::string()) +
+           ")";
   return {};
 }
 
@@ -138,8 +139,8 @@ Finding check_large_downstream(const std::vector<ResultCase>& cases) {
     const bool downstream = large_m > small_m;
     all_downstream = all_downstream && downstream;
     std::string part = phi_text(c);
-    part += ": x50 large " + fixed(large_m, 3) + " m vs small " + fixed(small_m, 3) + " m (Δ = " +
-            fixed(large_m - small_m, 3) + " m";
+    part += ": x50 large " + fixed(large_m, 3) + " m vs small " + fixed(small_m, 3) +
+            " m (Δ = " + fixed(large_m - small_m, 3) + " m";
     part += downstream ? ")" : ", not downstream)";
     parts.push_back(std::move(part));
   }
@@ -172,8 +173,10 @@ Finding check_early_energy(const std::vector<ResultCase>& cases, const FindingCr
     if (count == 0) continue;
     const double mean_j = sum_j / static_cast<double>(count);
     const auto phi = large_mass_fraction(c.document);
-    if (phi && *phi >= criteria.pure_large_min) large_only_j = mean_j;
-    else others.emplace_back(phi_text(c), mean_j);
+    if (phi && *phi >= criteria.pure_large_min)
+      large_only_j = mean_j;
+    else
+      others.emplace_back(phi_text(c), mean_j);
   }
   std::vector<std::string> parts;
   for (const auto& [name, mean_j] : others) parts.push_back(name + ": " + sci(mean_j) + " J");
@@ -184,19 +187,23 @@ Finding check_early_energy(const std::vector<ResultCase>& cases, const FindingCr
                (parts.empty() ? "" : "; " + join(parts, ", ")) + ")";
     return f;
   }
-  const auto highest = std::max_element(others.begin(), others.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-  const double ratio = highest->second > 0.0 ? *large_only_j / highest->second : std::numeric_limits<double>::infinity();
+  const auto highest =
+      std::max_element(others.begin(), others.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  const double ratio =
+      highest->second > 0.0 ? *large_only_j / highest->second : std::numeric_limits<double>::infinity();
   f.checked = true;
   f.holds = ratio >= criteria.energy_ratio_min;
-  f.detail = window + ": Φ_L = 100 %: " + sci(*large_only_j) + " J; " + join(parts, ", ") + "; ratio to the highest other (" +
-             highest->first + ") = " + (std::isfinite(ratio) ? fixed(ratio, 1) : std::string("∞"));
+  f.detail = window + ": Φ_L = 100 %: " + sci(*large_only_j) + " J; " + join(parts, ", ") +
+             "; ratio to the highest other (" + highest->first +
+             ") = " + (std::isfinite(ratio) ? fixed(ratio, 1) : std::string("∞"));
   return f;
 }
 
 Finding check_coordination(const std::vector<ResultCase>& cases, const FindingCriteria& criteria) {
   Finding f = finding("coordination_drop_and_rise",
-                      "Grain–grain Z starts above " + fixed(criteria.initial_z_min, 0) + ", drops toward 0 during the flow (min < " +
-                          fixed(criteria.flowing_z_max, 0) + ") and rises during deposition; for Φ_L = 100 % the final Z stays below " +
+                      "Grain–grain Z starts above " + fixed(criteria.initial_z_min, 0) +
+                          ", drops toward 0 during the flow (min < " + fixed(criteria.flowing_z_max, 0) +
+                          ") and rises during deposition; for Φ_L = 100 % the final Z stays below " +
                           fixed(criteria.final_z_max_large_only, 0) + ".");
   std::vector<std::string> parts;
   bool all_hold = true, any = false;
@@ -241,9 +248,10 @@ Finding check_coordination(const std::vector<ResultCase>& cases, const FindingCr
 }
 
 Finding check_segregation(const std::vector<ResultCase>& cases, const FindingCriteria& criteria) {
-  Finding f = finding("segregation_rises",
-                      "In the mixtures α rises over time (slowly on the slopes) and approaches 1 during deposition (final α ≥ " +
-                          fixed(criteria.final_alpha_min, 1) + ").");
+  Finding f = finding(
+      "segregation_rises",
+      "In the mixtures α rises over time (slowly on the slopes) and approaches 1 during deposition (final α ≥ " +
+          fixed(criteria.final_alpha_min, 1) + ").");
   std::vector<std::string> parts;
   bool all_hold = true;
   std::size_t checked = 0;
@@ -269,13 +277,16 @@ Finding check_segregation(const std::vector<ResultCase>& cases, const FindingCri
     }
     std::optional<std::pair<double, double>> widest;  // (std, t) of the largest spread
     for (std::size_t i = 0; i < alpha_std.size(); ++i)
-      if (alpha_std.values[i] && (!widest || *alpha_std.values[i] > widest->first)) widest = std::pair{*alpha_std.values[i], alpha_std.t_s[i]};
+      if (alpha_std.values[i] && (!widest || *alpha_std.values[i] > widest->first))
+        widest = std::pair{*alpha_std.values[i], alpha_std.t_s[i]};
     std::vector<std::string> failed;
-    if (!(*final_alpha - *first >= criteria.alpha_rise_min)) failed.push_back("rise < " + fixed(criteria.alpha_rise_min, 2));
+    if (!(*final_alpha - *first >= criteria.alpha_rise_min))
+      failed.push_back("rise < " + fixed(criteria.alpha_rise_min, 2));
     if (!(*final_alpha >= criteria.final_alpha_min)) failed.push_back("final < " + fixed(criteria.final_alpha_min, 1));
     all_hold = all_hold && failed.empty();
-    std::string part = phi_text(c) + ": α " + fixed(*first, 3) + (middle ? " → " + fixed(*middle, 3) + " (mid-run)" : std::string()) +
-                       " → final " + fixed(*final_alpha, 3);
+    std::string part = phi_text(c) + ": α " + fixed(*first, 3) +
+                       (middle ? " → " + fixed(*middle, 3) + " (mid-run)" : std::string()) + " → final " +
+                       fixed(*final_alpha, 3);
     if (widest) part += ", largest std " + fixed(widest->first, 3) + " at " + fixed(widest->second, 2) + " s";
     if (!failed.empty()) part += " [" + join(failed, ", ") + "]";
     parts.push_back(part);

@@ -12,8 +12,8 @@ struct Finding {
   std::string id;         // stable key, e.g. "runout_grows_with_phi"
   std::string statement;  // the paper's claim, as checked here
   bool holds = false;
-  bool checked = false;   // false: the cases cannot decide it (then holds is false too)
-  std::string detail;     // the numbers behind the verdict
+  bool checked = false;  // false: the cases cannot decide it (then holds is false too)
+  std::string detail;    // the numbers behind the verdict
 };
 
 // Thresholds of the checks (defaults follow the paper's wording; see each check).

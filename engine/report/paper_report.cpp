@@ -19,8 +19,9 @@ std::string verdict(const Finding& f) {
 }
 
 void cases_table(const PaperReport& report, std::string& out) {
-  out += "## Cases\n\n| case | Φ_L (%) | grains at the end | grains lost | ended by | simulated time (s) | seed | "
-         "result file |\n|---|---:|---:|---:|---|---:|---:|---|\n";
+  out +=
+      "## Cases\n\n| case | Φ_L (%) | grains at the end | grains lost | ended by | simulated time (s) | seed | "
+      "result file |\n|---|---:|---:|---:|---|---:|---:|---|\n";
   for (const ResultCase& c : report.cases) {
     const auto phi = large_mass_fraction(c.document);
     const auto ended = c.document.contains("stats") && c.document["stats"].contains("ended_by") &&
@@ -30,15 +31,17 @@ void cases_table(const PaperReport& report, std::string& out) {
     out += "| " + markdown_cell(c.label) + " | " + (phi ? format_percent(100.0 * *phi) : "–") + " | " +
            number_or_dash(c.document, "/stats/particles_moving", 0) + " | " +
            number_or_dash(c.document, "/stats/particles_lost", 0) + " | " + markdown_cell(ended) + " | " +
-           number_or_dash(c.document, "/stats/simulated_time_s", 2) + " | " +
-           number_or_dash(c.document, "/seed", 0) + " | " + markdown_cell(c.source.empty() ? "–" : c.source) + " |\n";
+           number_or_dash(c.document, "/stats/simulated_time_s", 2) + " | " + number_or_dash(c.document, "/seed", 0) +
+           " | " + markdown_cell(c.source.empty() ? "–" : c.source) + " |\n";
   }
   out += "\n";
 }
 
 void findings_table(const PaperReport& report, std::string& out) {
-  const auto holding = std::count_if(report.findings.begin(), report.findings.end(), [](const Finding& f) { return f.holds; });
-  const auto unchecked = std::count_if(report.findings.begin(), report.findings.end(), [](const Finding& f) { return !f.checked; });
+  const auto holding =
+      std::count_if(report.findings.begin(), report.findings.end(), [](const Finding& f) { return f.holds; });
+  const auto unchecked =
+      std::count_if(report.findings.begin(), report.findings.end(), [](const Finding& f) { return !f.checked; });
   out += "## Findings of the paper\n\n" + std::to_string(holding) + " of " + std::to_string(report.findings.size()) +
          " findings hold";
   if (unchecked > 0) out += " (" + std::to_string(unchecked) + " cannot be checked with these cases)";
@@ -52,10 +55,11 @@ void findings_table(const PaperReport& report, std::string& out) {
 }
 
 void runout_table(const PaperReport& report, std::string& out) {
-  out += "## Runout\n\nFront: the last grain connected to the main mass; x95, x99: where the cumulative mass reaches 95 % "
-         "and 99 % (definitions: docs/observables.md). x = 0 is the start of the horizontal channel.\n\n"
-         "| case | Φ_L (%) | front (m) | x95 (m) | x99 (m) | isolated grains | isolated mass (kg) | final α |\n"
-         "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  out +=
+      "## Runout\n\nFront: the last grain connected to the main mass; x95, x99: where the cumulative mass reaches 95 % "
+      "and 99 % (definitions: docs/observables.md). x = 0 is the start of the horizontal channel.\n\n"
+      "| case | Φ_L (%) | front (m) | x95 (m) | x99 (m) | isolated grains | isolated mass (kg) | final α |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const ResultCase& c : report.cases) {
     const auto phi = large_mass_fraction(c.document);
     out += "| " + markdown_cell(c.label) + " | " + (phi ? format_percent(100.0 * *phi) : "–") + " | " +
@@ -73,9 +77,12 @@ void runout_table(const PaperReport& report, std::string& out) {
 std::string markdown_cell(std::string_view text) {
   std::string cell;
   for (const char ch : text) {
-    if (ch == '|') cell += "\\|";
-    else if (ch == '\n' || ch == '\r') cell += ' ';
-    else cell += ch;
+    if (ch == '|')
+      cell += "\\|";
+    else if (ch == '\n' || ch == '\r')
+      cell += ' ';
+    else
+      cell += ch;
   }
   return cell;
 }
@@ -102,15 +109,15 @@ std::string paper_report_markdown(const PaperReport& report) {
   if (!report.measured.empty()) {
     out += "## Measured deposits\n\n";
     for (const Experiment& e : report.measured)
-      out += "- " + (e.name.empty() ? std::string("(unnamed)") : e.name) +
-             (e.mass_fraction_large ? ", Φ_L = " + format_percent(100.0 * *e.mass_fraction_large) + " %" : std::string()) +
-             ", " + std::to_string(e.x_m.size()) + " positions" +
-             (e.runout_m ? ", runout " + svg::format_fixed(*e.runout_m, 3) + " m" : std::string()) + "\n";
+      out +=
+          "- " + (e.name.empty() ? std::string("(unnamed)") : e.name) +
+          (e.mass_fraction_large ? ", Φ_L = " + format_percent(100.0 * *e.mass_fraction_large) + " %" : std::string()) +
+          ", " + std::to_string(e.x_m.size()) + " positions" +
+          (e.runout_m ? ", runout " + svg::format_fixed(*e.runout_m, 3) + " m" : std::string()) + "\n";
     out += "\n";
   }
   out += "## Figures\n\n";
-  for (const NamedFigure& figure : report.figures)
-  {
+  for (const NamedFigure& figure : report.figures) {
     const std::string title = svg::plain_text(figure.figure.title);
     out += "### " + title + "\n\n" + figure.caption + "\n\n![" + title + "](" + figure.file_stem + ".svg)\n\n";
   }

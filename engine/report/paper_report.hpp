@@ -11,10 +11,10 @@ namespace scree::report {
 
 struct PaperReport {
   std::string title;
-  std::vector<ResultCase> cases;        // in table order
+  std::vector<ResultCase> cases;  // in table order
   std::vector<Finding> findings;
-  std::vector<NamedFigure> figures;     // referenced as <file_stem>.svg
-  std::vector<Experiment> measured;     // listed when present
+  std::vector<NamedFigure> figures;  // referenced as <file_stem>.svg
+  std::vector<Experiment> measured;  // listed when present
 };
 
 // Cases, findings, figures for these results (the figures with the measured curves overlaid).

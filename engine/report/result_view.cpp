@@ -31,7 +31,8 @@ std::optional<double> large_mass_fraction(const nlohmann::json& result) {
   if (!species || !species->is_array() || species->empty()) return std::nullopt;
   double large_kg = 0.0, total_kg = 0.0;
   for (const nlohmann::json& s : *species) {
-    const std::optional<double> mass_kg = s.is_object() && s.contains("mass_kg") ? finite_number(s["mass_kg"]) : std::nullopt;
+    const std::optional<double> mass_kg =
+        s.is_object() && s.contains("mass_kg") ? finite_number(s["mass_kg"]) : std::nullopt;
     if (!mass_kg) return std::nullopt;
     total_kg += *mass_kg;
     if (s.contains("name") && s["name"] == "large") large_kg += *mass_kg;

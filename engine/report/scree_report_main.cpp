@@ -69,9 +69,12 @@ int cmd_paper(const std::vector<std::string>& args) {
     if (arg == "--out" || arg == "--experiment" || arg == "--title") {
       if (a + 1 >= args.size()) return usage_error(arg + " needs a value");
       const std::string& value = args[++a];
-      if (arg == "--out") out_dir = value;
-      else if (arg == "--experiment") experiment_paths.push_back(value);
-      else title = value;
+      if (arg == "--out")
+        out_dir = value;
+      else if (arg == "--experiment")
+        experiment_paths.push_back(value);
+      else
+        title = value;
     } else if (arg.rfind("--", 0) == 0) {
       return usage_error("unknown option " + arg);
     } else {
@@ -119,8 +122,10 @@ int cmd_paper(const std::vector<std::string>& args) {
     if (!write_file(dir / (figure.file_stem + ".svg"), scree::svg::render_svg(figure.figure))) return kExitFailed;
   if (!write_file(dir / "report.md", paper_report_markdown(report))) return kExitFailed;
   for (const Finding& f : report.findings)
-    std::cout << (f.checked ? (f.holds ? "holds     " : "fails     ") : "unchecked ") << f.id << ": " << f.detail << "\n";
-  std::cout << "scree-report: wrote " << (dir / "report.md").string() << " and " << report.figures.size() << " figures\n";
+    std::cout << (f.checked ? (f.holds ? "holds     " : "fails     ") : "unchecked ") << f.id << ": " << f.detail
+              << "\n";
+  std::cout << "scree-report: wrote " << (dir / "report.md").string() << " and " << report.figures.size()
+            << " figures\n";
   return kExitOk;
 }
 

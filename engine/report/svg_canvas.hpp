@@ -45,14 +45,12 @@ std::string_view dash_array(Dash dash);  // SVG stroke-dasharray; empty for soli
 // Shaded band of a series (nothing when it has none).
 void draw_band(const Series& series, std::size_t index, const PlotArea& area, std::string& out);
 // Lines, error bars and markers of a series as a <g class="series">.
-void draw_series(const Series& series, std::size_t index, const PlotArea& area,
-                 std::string_view clip_url, std::string& out);
-void draw_marker(Marker marker, double x_px, double y_px, const Style& style, std::string_view color,
+void draw_series(const Series& series, std::size_t index, const PlotArea& area, std::string_view clip_url,
                  std::string& out);
+void draw_marker(Marker marker, double x_px, double y_px, const Style& style, std::string_view color, std::string& out);
 
 // Pixel positions sampled along the drawn lines and markers (to place the legend).
-std::vector<std::pair<double, double>> sample_pixels(const std::vector<Series>& series,
-                                                     const PlotArea& area);
+std::vector<std::pair<double, double>> sample_pixels(const std::vector<Series>& series, const PlotArea& area);
 
 // Size of the legend box of these series (zero when no series has a label).
 Rect legend_size(const std::vector<Series>& series);

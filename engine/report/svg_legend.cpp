@@ -42,20 +42,20 @@ void draw_legend(const std::vector<Series>& series, double left_px, double top_p
     const double mid_px = row_top_px + kRowHeightPx / 2.0;
     const double x0_px = left_px + kPaddingPx, x1_px = x0_px + kSampleWidthPx;
     if (!s.band_low.empty() && !s.band_high.empty())
-      out += "<rect x=\"" + coord(x0_px) + "\" y=\"" + coord(mid_px - 5.0) + "\" width=\"" +
-             coord(kSampleWidthPx) + "\" height=\"10\" fill=\"" + escape_xml(color) + "\" fill-opacity=\"" +
+      out += "<rect x=\"" + coord(x0_px) + "\" y=\"" + coord(mid_px - 5.0) + "\" width=\"" + coord(kSampleWidthPx) +
+             "\" height=\"10\" fill=\"" + escape_xml(color) + "\" fill-opacity=\"" +
              format_fixed(s.style.band_opacity, 3) + "\" stroke=\"none\"/>\n";
     if (s.style.line) {
-      out += "<line x1=\"" + coord(x0_px) + "\" y1=\"" + coord(mid_px) + "\" x2=\"" + coord(x1_px) +
-             "\" y2=\"" + coord(mid_px) + "\" stroke=\"" + escape_xml(color) + "\" stroke-width=\"" +
+      out += "<line x1=\"" + coord(x0_px) + "\" y1=\"" + coord(mid_px) + "\" x2=\"" + coord(x1_px) + "\" y2=\"" +
+             coord(mid_px) + "\" stroke=\"" + escape_xml(color) + "\" stroke-width=\"" +
              format_fixed(s.style.line_width_px, 2) + "\"";
       const std::string_view dashes = dash_array(s.style.dash);
       if (!dashes.empty()) out += " stroke-dasharray=\"" + std::string(dashes) + "\"";
       out += "/>\n";
     }
     if (!s.y_error.empty())
-      out += "<path d=\"M" + coord((x0_px + x1_px) / 2.0) + " " + coord(mid_px - 5.0) + "V" +
-             coord(mid_px + 5.0) + "\" stroke=\"" + escape_xml(color) + "\" stroke-width=\"1\"/>\n";
+      out += "<path d=\"M" + coord((x0_px + x1_px) / 2.0) + " " + coord(mid_px - 5.0) + "V" + coord(mid_px + 5.0) +
+             "\" stroke=\"" + escape_xml(color) + "\" stroke-width=\"1\"/>\n";
     draw_marker(s.style.marker, (x0_px + x1_px) / 2.0, mid_px, s.style, color, out);
     out += "<text x=\"" + coord(x1_px + kGapPx) + "\" y=\"" + coord(mid_px + 4.0) + "\" font-size=\"" +
            format_fixed(kSmallFontSizePx, 1) + "\" fill=\"" + std::string(kTextColor) + "\">" +

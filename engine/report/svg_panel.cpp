@@ -112,8 +112,8 @@ void draw_grid(const Panel& panel, const PlotArea& a, std::string& out) {
   if (!panel.grid) return;
   out += "<g class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"0.8\">\n";
   for (const Tick& t : a.x.major)
-    out += "<line x1=\"" + coord(a.px(t.value)) + "\" y1=\"" + coord(a.top_px) + "\" x2=\"" +
-           coord(a.px(t.value)) + "\" y2=\"" + coord(a.top_px + a.height_px) + "\"/>\n";
+    out += "<line x1=\"" + coord(a.px(t.value)) + "\" y1=\"" + coord(a.top_px) + "\" x2=\"" + coord(a.px(t.value)) +
+           "\" y2=\"" + coord(a.top_px + a.height_px) + "\"/>\n";
   for (const Tick& t : a.y.major)
     out += "<line x1=\"" + coord(a.left_px) + "\" y1=\"" + coord(a.py(t.value)) + "\" x2=\"" +
            coord(a.left_px + a.width_px) + "\" y2=\"" + coord(a.py(t.value)) + "\"/>\n";
@@ -165,28 +165,31 @@ void draw_guides(const Panel& panel, const PlotArea& a, std::string& out) {
     out += " class=\"guide\" stroke=\"#888888\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
     if (g.label.empty()) continue;
     const auto [x_px, y_px] = guide_label_position(g, a);
-    out += text_element(x_px, y_px, g.vertical ? "start" : "end", kGuideFontSizePx, rich_text(g.label, kGuideFontSizePx),
-                        "fill-opacity=\"0.8\"");
+    out += text_element(x_px, y_px, g.vertical ? "start" : "end", kGuideFontSizePx,
+                        rich_text(g.label, kGuideFontSizePx), "fill-opacity=\"0.8\"");
   }
 }
 
 void draw_axes(const Panel& panel, const PlotArea& a, std::string& out) {
   const double bottom_px = a.top_px + a.height_px;
   out += "<rect class=\"frame\" x=\"" + coord(a.left_px) + "\" y=\"" + coord(a.top_px) + "\" width=\"" +
-         coord(a.width_px) + "\" height=\"" + coord(a.height_px) + "\" fill=\"none\" stroke=\"#444444\" stroke-width=\"1\"/>\n";
+         coord(a.width_px) + "\" height=\"" + coord(a.height_px) +
+         "\" fill=\"none\" stroke=\"#444444\" stroke-width=\"1\"/>\n";
   std::string ticks = "<g class=\"ticks\" stroke=\"#444444\" stroke-width=\"1\">\n";
   std::string labels;
   for (const Tick& t : a.x.major) {
     const double x_px = a.px(t.value);
     ticks += "<line x1=\"" + coord(x_px) + "\" y1=\"" + coord(bottom_px) + "\" x2=\"" + coord(x_px) + "\" y2=\"" +
              coord(bottom_px + kTickPx) + "\"/>\n";
-    labels += text_element(x_px, bottom_px + kTickPx + 12.0, "middle", kSmallFontSizePx, tick_text(t), "class=\"tick-x\"");
+    labels +=
+        text_element(x_px, bottom_px + kTickPx + 12.0, "middle", kSmallFontSizePx, tick_text(t), "class=\"tick-x\"");
   }
   for (const Tick& t : a.y.major) {
     const double y_px = a.py(t.value);
     ticks += "<line x1=\"" + coord(a.left_px - kTickPx) + "\" y1=\"" + coord(y_px) + "\" x2=\"" + coord(a.left_px) +
              "\" y2=\"" + coord(y_px) + "\"/>\n";
-    labels += text_element(a.left_px - kTickPx - 3.0, y_px + 4.0, "end", kSmallFontSizePx, tick_text(t), "class=\"tick-y\"");
+    labels +=
+        text_element(a.left_px - kTickPx - 3.0, y_px + 4.0, "end", kSmallFontSizePx, tick_text(t), "class=\"tick-y\"");
   }
   for (const double v : a.x.minor)
     ticks += "<line x1=\"" + coord(a.px(v)) + "\" y1=\"" + coord(bottom_px) + "\" x2=\"" + coord(a.px(v)) + "\" y2=\"" +
@@ -225,8 +228,8 @@ std::pair<double, double> legend_corner(const Panel& panel, const PlotArea& a, c
   std::pair<double, double> best = corners[0].second;
   for (const auto& [placement, corner] : corners) {
     const Rect box{corner.first - 2.0, corner.second - 2.0, size.width_px + 4.0, size.height_px + 4.0};
-    const auto count = static_cast<std::size_t>(std::count_if(
-        samples.begin(), samples.end(), [&](const auto& p) { return box.contains(p.first, p.second); }));
+    const auto count = static_cast<std::size_t>(
+        std::count_if(samples.begin(), samples.end(), [&](const auto& p) { return box.contains(p.first, p.second); }));
     if (count < best_count) {
       best_count = count;
       best = corner;
@@ -264,8 +267,8 @@ void draw_panel(const Panel& panel, const Rect& box, std::string_view clip_id, s
   const std::string clip_url = "url(#" + escape_xml(clip_id) + ")";
   for (std::size_t i = 0; i < panel.series.size(); ++i) draw_series(panel.series[i], i, area, clip_url, out);
   if (!has_points(panel, area) && !panel.empty_message.empty())
-    out += text_element(plot.left_px + plot.width_px / 2.0, plot.top_px + plot.height_px / 2.0, "middle",
-                        kFontSizePx, escape_xml(panel.empty_message), "fill-opacity=\"0.6\"");
+    out += text_element(plot.left_px + plot.width_px / 2.0, plot.top_px + plot.height_px / 2.0, "middle", kFontSizePx,
+                        escape_xml(panel.empty_message), "fill-opacity=\"0.6\"");
   draw_axes(panel, area, out);
   if (!panel.title.empty())
     out += text_element(plot.left_px + plot.width_px / 2.0, box.top_px + 19.0, "middle", 13.0,

@@ -51,7 +51,8 @@ std::string render_svg(const Figure& figure) {
   const std::size_t columns = figure.columns == 0 ? std::max<std::size_t>(count, 1) : figure.columns;
   const std::size_t rows = count == 0 ? 1 : (count + columns - 1) / columns;
   const double title_px = figure.title.empty() ? 0.0 : kFigureTitleHeightPx;
-  const double width_px = figure.panel_width_px * static_cast<double>(std::min(columns, std::max<std::size_t>(count, 1)));
+  const double width_px =
+      figure.panel_width_px * static_cast<double>(std::min(columns, std::max<std::size_t>(count, 1)));
   const double height_px = title_px + figure.panel_height_px * static_cast<double>(rows);
   const std::string w = detail::coord(width_px), h = detail::coord(height_px);
 
@@ -63,13 +64,14 @@ std::string render_svg(const Figure& figure) {
   if (!figure.description.empty()) out += "<desc>" + escape_xml(figure.description) + "</desc>\n";
   out += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
   if (!figure.title.empty())
-    out += "<text x=\"" + detail::coord(width_px / 2.0) + "\" y=\"23\" font-size=\"15\" font-weight=\"bold\" "
-           "text-anchor=\"middle\" fill=\"" + std::string(detail::kTextColor) + "\" class=\"figure-title\">" +
-           rich_text(figure.title, 15.0) + "</text>\n";
+    out += "<text x=\"" + detail::coord(width_px / 2.0) +
+           "\" y=\"23\" font-size=\"15\" font-weight=\"bold\" "
+           "text-anchor=\"middle\" fill=\"" +
+           std::string(detail::kTextColor) + "\" class=\"figure-title\">" + rich_text(figure.title, 15.0) + "</text>\n";
   for (std::size_t p = 0; p < count; ++p) {
     const detail::Rect box{figure.panel_width_px * static_cast<double>(p % columns),
-                           title_px + figure.panel_height_px * static_cast<double>(p / columns),
-                           figure.panel_width_px, figure.panel_height_px};
+                           title_px + figure.panel_height_px * static_cast<double>(p / columns), figure.panel_width_px,
+                           figure.panel_height_px};
     detail::draw_panel(figure.panels[p], box, figure.id_prefix + "-clip-" + std::to_string(p), out);
   }
   out += "</svg>\n";

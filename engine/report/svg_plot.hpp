@@ -35,8 +35,8 @@ struct Style {
   std::string color;  // "#rrggbb" (or any SVG colour); empty: palette_color(series index)
   Dash dash = Dash::solid;
   Marker marker = Marker::none;
-  bool line = true;            // draw lines between consecutive points
-  bool marker_filled = true;   // filled or open markers
+  bool line = true;           // draw lines between consecutive points
+  bool marker_filled = true;  // filled or open markers
   double line_width_px = 1.8;
   double marker_size_px = 7.0;  // marker width
   double band_opacity = 0.2;    // fill opacity of the shaded band
@@ -45,12 +45,12 @@ struct Style {
 using Values = std::vector<std::optional<double>>;  // nullopt (or a non-finite value) = gap
 
 struct Series {
-  std::string label;   // legend text; empty keeps the series out of the legend
+  std::string label;  // legend text; empty keeps the series out of the legend
   std::vector<double> x;
-  Values y;            // one per x
-  Values y_error;      // empty, or one per x: symmetric error bar half-length (y units)
-  Values band_low;     // empty, or one per x: lower edge of a shaded band
-  Values band_high;    // empty, or one per x: upper edge of a shaded band
+  Values y;          // one per x
+  Values y_error;    // empty, or one per x: symmetric error bar half-length (y units)
+  Values band_low;   // empty, or one per x: lower edge of a shaded band
+  Values band_high;  // empty, or one per x: upper edge of a shaded band
   Style style;
 };
 
@@ -75,7 +75,7 @@ struct Panel {
   std::vector<Series> series;
   std::vector<Guide> guides;
   LegendPlacement legend = LegendPlacement::best;
-  bool grid = true;           // light grid lines at the major ticks
+  bool grid = true;                       // light grid lines at the major ticks
   std::string empty_message = "no data";  // shown when no series has a point
 };
 

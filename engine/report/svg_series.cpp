@@ -47,8 +47,8 @@ void append_points(const std::vector<std::pair<double, double>>& points, std::st
 }
 
 void stroke_attributes(const Style& style, std::string_view color, std::string& out) {
-  out += " fill=\"none\" stroke=\"" + escape_xml(color) + "\" stroke-width=\"" +
-         format_fixed(style.line_width_px, 2) + "\" stroke-linejoin=\"round\"";
+  out += " fill=\"none\" stroke=\"" + escape_xml(color) + "\" stroke-width=\"" + format_fixed(style.line_width_px, 2) +
+         "\" stroke-linejoin=\"round\"";
   const std::string_view dashes = dash_array(style.dash);
   if (!dashes.empty()) out += " stroke-dasharray=\"" + std::string(dashes) + "\"";
   if (style.dash == Dash::dotted) out += " stroke-linecap=\"round\"";
@@ -86,10 +86,14 @@ std::string series_color(const Series& series, std::size_t index) {
 
 std::string_view dash_array(Dash dash) {
   switch (dash) {
-    case Dash::solid: return "";
-    case Dash::dashed: return "7 4";
-    case Dash::dotted: return "1.5 3.5";
-    case Dash::dash_dot: return "8 3 1.5 3";
+    case Dash::solid:
+      return "";
+    case Dash::dashed:
+      return "7 4";
+    case Dash::dotted:
+      return "1.5 3.5";
+    case Dash::dash_dot:
+      return "8 3 1.5 3";
   }
   return "";
 }
@@ -114,14 +118,14 @@ void draw_band(const Series& series, std::size_t index, const PlotArea& area, st
       outline.emplace_back(clamp_px(area.px(series.x[*it])), clamp_px(area.py(*value_at(series.band_low, *it))));
     out += "<polygon points=\"";
     append_points(outline, out);
-    out += "\" fill=\"" + escape_xml(color) + "\" fill-opacity=\"" +
-           format_fixed(series.style.band_opacity, 3) + "\" stroke=\"none\"/>\n";
+    out += "\" fill=\"" + escape_xml(color) + "\" fill-opacity=\"" + format_fixed(series.style.band_opacity, 3) +
+           "\" stroke=\"none\"/>\n";
   }
   out += "</g>\n";
 }
 
-void draw_series(const Series& series, std::size_t index, const PlotArea& area,
-                 std::string_view clip_url, std::string& out) {
+void draw_series(const Series& series, std::size_t index, const PlotArea& area, std::string_view clip_url,
+                 std::string& out) {
   const std::size_t n = point_count(series);
   const std::string color = series_color(series, index);
   const auto segments = runs(n, [&](std::size_t i) { return point(series, area, i).has_value(); });
@@ -134,9 +138,8 @@ void draw_series(const Series& series, std::size_t index, const PlotArea& area,
       for (const std::size_t i : run) points.push_back(*point(series, area, i));
       if (points.size() == 1 && series.style.marker == Marker::none) {
         // An isolated point between gaps would vanish as a one-point line: draw it as a dot.
-        out += "<circle cx=\"" + coord(points[0].first) + "\" cy=\"" + coord(points[0].second) +
-               "\" r=\"" + format_fixed(series.style.line_width_px, 2) + "\" fill=\"" +
-               escape_xml(color) + "\"/>\n";
+        out += "<circle cx=\"" + coord(points[0].first) + "\" cy=\"" + coord(points[0].second) + "\" r=\"" +
+               format_fixed(series.style.line_width_px, 2) + "\" fill=\"" + escape_xml(color) + "\"/>\n";
         continue;
       }
       out += "<polyline points=\"";
@@ -163,9 +166,10 @@ void draw_series(const Series& series, std::size_t index, const PlotArea& area,
 void draw_marker(Marker marker, double x_px, double y_px, const Style& style, std::string_view color,
                  std::string& out) {
   const double r = style.marker_size_px / 2.0;
-  const std::string paint = style.marker_filled
-                                ? "fill=\"" + escape_xml(color) + "\" stroke=\"" + escape_xml(color) + "\" stroke-width=\"0.8\""
-                                : "fill=\"#ffffff\" stroke=\"" + escape_xml(color) + "\" stroke-width=\"1.4\"";
+  const std::string paint =
+      style.marker_filled
+          ? "fill=\"" + escape_xml(color) + "\" stroke=\"" + escape_xml(color) + "\" stroke-width=\"0.8\""
+          : "fill=\"#ffffff\" stroke=\"" + escape_xml(color) + "\" stroke-width=\"1.4\"";
   auto polygon = [&](const std::vector<std::pair<double, double>>& corners) {
     out += "<polygon points=\"";
     std::vector<std::pair<double, double>> absolute;
@@ -174,7 +178,8 @@ void draw_marker(Marker marker, double x_px, double y_px, const Style& style, st
     out += "\" " + paint + "/>\n";
   };
   switch (marker) {
-    case Marker::none: return;
+    case Marker::none:
+      return;
     case Marker::circle:
       out += "<circle cx=\"" + coord(x_px) + "\" cy=\"" + coord(y_px) + "\" r=\"" + coord(r) + "\" " + paint + "/>\n";
       return;
@@ -190,12 +195,12 @@ void draw_marker(Marker marker, double x_px, double y_px, const Style& style, st
     case Marker::cross:
     case Marker::plus: {
       const double d = marker == Marker::cross ? r * 0.8 : r;
-      const std::string path =
-          marker == Marker::cross
-              ? "M" + coord(x_px - d) + " " + coord(y_px - d) + "L" + coord(x_px + d) + " " + coord(y_px + d) +
-                    "M" + coord(x_px - d) + " " + coord(y_px + d) + "L" + coord(x_px + d) + " " + coord(y_px - d)
-              : "M" + coord(x_px - d) + " " + coord(y_px) + "H" + coord(x_px + d) + "M" + coord(x_px) + " " +
-                    coord(y_px - d) + "V" + coord(y_px + d);
+      const std::string path = marker == Marker::cross
+                                   ? "M" + coord(x_px - d) + " " + coord(y_px - d) + "L" + coord(x_px + d) + " " +
+                                         coord(y_px + d) + "M" + coord(x_px - d) + " " + coord(y_px + d) + "L" +
+                                         coord(x_px + d) + " " + coord(y_px - d)
+                                   : "M" + coord(x_px - d) + " " + coord(y_px) + "H" + coord(x_px + d) + "M" +
+                                         coord(x_px) + " " + coord(y_px - d) + "V" + coord(y_px + d);
       out += "<path d=\"" + path + "\" fill=\"none\" stroke=\"" + escape_xml(color) + "\" stroke-width=\"1.6\"/>\n";
       return;
     }

@@ -27,11 +27,21 @@ std::string escape_xml(std::string_view text) {
       continue;
     }
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         if (c >= 0x20 || c == '\t' || c == '\n' || c == '\r') out += static_cast<char>(c);
         break;
@@ -44,8 +54,7 @@ std::string escape_xml(std::string_view text) {
 std::string format_fixed(double value, int decimals) {
   if (!std::isfinite(value)) return "0";
   char buffer[64];
-  const auto [end, error] =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
   if (error != std::errc()) return "0";
   std::string text(buffer, end);
   if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
@@ -92,8 +101,7 @@ constexpr double kScriptScale = 0.75;  // size of sub/superscripts relative to t
 double estimate_text_width_px(std::string_view text, double font_size_px) {
   double width = 0.0;
   for (const TextRun& run : split_markup(text))
-    width += 0.6 * font_size_px * (run.shift == 0 ? 1.0 : kScriptScale) *
-             static_cast<double>(utf8_length(run.text));
+    width += 0.6 * font_size_px * (run.shift == 0 ? 1.0 : kScriptScale) * static_cast<double>(utf8_length(run.text));
   return width;
 }
 
@@ -111,8 +119,8 @@ std::string rich_text(std::string_view text, double font_size_px) {
   int current = 0;  // baseline shift in effect (px, down positive)
   int shift_px = 0;
   for (const TextRun& run : split_markup(text)) {
-    const int target = run.shift == 0 ? 0 : static_cast<int>(std::lround(font_size_px * 0.35)) *
-                                                (run.shift < 0 ? 1 : -1);
+    const int target =
+        run.shift == 0 ? 0 : static_cast<int>(std::lround(font_size_px * 0.35)) * (run.shift < 0 ? 1 : -1);
     shift_px = target - current;
     current = target;
     if (run.shift == 0 && shift_px == 0) {

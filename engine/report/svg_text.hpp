@@ -18,7 +18,6 @@ std::string format_fixed(double value, int decimals);
 // As format_fixed, with the ASCII hyphen replaced by the typographic minus (U+2212) for labels.
 std::string format_label(double value, int decimals);
 
-
 // Estimated width of text drawn in a sans-serif font (px): code points × 0.6 × font size; rich
 // text markup (below) does not count and sub/superscripts count at their smaller size.
 double estimate_text_width_px(std::string_view text, double font_size_px);

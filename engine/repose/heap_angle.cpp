@@ -86,14 +86,14 @@ HeapAngle fit_heap_angle(std::span<const Vec3> positions_m, std::span<const doub
   // Near the axis a sector's wedge is narrower than a bin is wide, so a bin there may hold no grain
   // centre at all and read too low: the walk starts no nearer than the first bin whose arc at its
   // centre, (k + 1/2) w 2 pi / S, is at least w.
-  const auto first_full_bin = static_cast<std::size_t>(
-      std::max(0.0, std::ceil(static_cast<double>(sectors) / two_pi - 0.5)));
+  const auto first_full_bin =
+      static_cast<std::size_t>(std::max(0.0, std::ceil(static_cast<double>(sectors) / two_pi - 0.5)));
   std::vector<double> angles, toes, r_fit, h_fit;
   for (std::size_t s = 0; s < sectors; ++s) {
     const double* h = &surface[s * bins];
     SectorFit fit;
-    const std::size_t top_bin = std::min(bins - 1, std::max(first_full_bin, static_cast<std::size_t>(
-                                                                              std::max_element(h, h + bins) - h)));
+    const std::size_t top_bin =
+        std::min(bins - 1, std::max(first_full_bin, static_cast<std::size_t>(std::max_element(h, h + bins) - h)));
     std::size_t first = top_bin;
     while (first < bins && h[first] >= out.flank_high_m && H > 0.0) ++first;  // past the crest
     std::size_t last = first;

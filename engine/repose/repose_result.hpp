@@ -18,19 +18,19 @@ namespace scree::repose {
 // One row per output time from the start of the lift (t = 0).
 struct ReposeSeries {
   std::vector<double> t_s;
-  std::vector<double> kinetic_energy_mean_j;    // per moving grain (J)
-  std::vector<double> coordination_number;      // grain-grain contacts per moving grain
-  std::vector<double> coordination_number_all;  // including the plate and the cylinder
+  std::vector<double> kinetic_energy_mean_j;             // per moving grain (J)
+  std::vector<double> coordination_number;               // grain-grain contacts per moving grain
+  std::vector<double> coordination_number_all;           // including the plate and the cylinder
   std::vector<std::optional<double>> cylinder_bottom_m;  // lift of the cylinder's bottom (m); empty once removed
 };
 
 struct ReposeStats {
-  std::size_t grains = 0;            // generated and placed in the cylinder
+  std::size_t grains = 0;  // generated and placed in the cylinder
   double grain_mass_kg = 0.0;
-  std::size_t grains_on_plate = 0;   // moving grains at the end
-  std::size_t grains_lost = 0;       // removed after leaving the plate
+  std::size_t grains_on_plate = 0;  // moving grains at the end
+  std::size_t grains_lost = 0;      // removed after leaving the plate
   double lost_mass_kg = 0.0;
-  std::size_t base_particles = 0;    // fixed spheres of the plate
+  std::size_t base_particles = 0;  // fixed spheres of the plate
   std::uint64_t steps = 0;
   double time_step_s = 0.0;
   double wall_s = 0.0;

@@ -139,7 +139,8 @@ ReposeScene build_repose_scene(const JobSpec& spec, std::size_t parallel_min_ite
   }
   std::vector<Wall> walls;
   if (particle_plate) {
-    for (const ParticleInit& b : plate_lattice(g.plate_diameter_m, rp.base.diameter_m, plate_material, kBaseDensityKgM3))
+    for (const ParticleInit& b :
+         plate_lattice(g.plate_diameter_m, rp.base.diameter_m, plate_material, kBaseDensityKgM3))
       store.add(b);
   } else {
     // One square wall under the plate's circle: a grain whose centre passes the circle is removed

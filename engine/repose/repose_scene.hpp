@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "spec/job_spec.hpp"
 
 namespace scree::repose {
@@ -22,8 +22,8 @@ struct ReposeGeometry {
   double cylinder_height_m = 0.0;    // above the plate's surface
   std::size_t cylinder_sides = 0;
   double plate_diameter_m = 0.0;
-  double plate_surface_m = 0.0;      // z of the plate's surface: base sphere tops, or 0 when flat
-  double fill_top_m = 0.0;           // loose fill's top above the plate's surface, before settling
+  double plate_surface_m = 0.0;             // z of the plate's surface: base sphere tops, or 0 when flat
+  double fill_top_m = 0.0;                  // loose fill's top above the plate's surface, before settling
   std::vector<std::size_t> cylinder_walls;  // indices of the prism's faces among the walls
 };
 

@@ -36,7 +36,8 @@ inline double cylinder_diameter_m(const JobSpec& spec) {
 }
 
 inline double plate_diameter_m(const JobSpec& spec) {
-  return spec.repose.plate_diameter_m > 0.0 ? spec.repose.plate_diameter_m : kPlatePerCylinder * cylinder_diameter_m(spec);
+  return spec.repose.plate_diameter_m > 0.0 ? spec.repose.plate_diameter_m
+                                            : kPlatePerCylinder * cylinder_diameter_m(spec);
 }
 
 }  // namespace scree::repose

@@ -127,8 +127,7 @@ class ReposeRun {
     t0_s_ = sim_.time_s();
     const double lift_speed = spec_.repose.lift_speed_m_s;
     if (lift_speed > 0.0) {
-      for (const std::size_t w : scene_.geometry.cylinder_walls)
-        sim_.set_wall_velocity(w, Vec3(0.0, 0.0, lift_speed));
+      for (const std::size_t w : scene_.geometry.cylinder_walls) sim_.set_wall_velocity(w, Vec3(0.0, 0.0, lift_speed));
     } else {
       remove_cylinder();
     }
@@ -231,7 +230,8 @@ class ReposeRun {
 
 ReposeResult run_repose_job(const JobSpec& spec, const ReposeRunOptions& options) {
   if (spec.scenario != "repose")
-    throw InvalidInput({{"/scenario", "must be \"repose\" for the angle-of-repose run (got \"" + spec.scenario + "\")"}});
+    throw InvalidInput(
+        {{"/scenario", "must be \"repose\" for the angle-of-repose run (got \"" + spec.scenario + "\")"}});
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const Clock::time_point wall_start = Clock::now();
   ReposeRun run(spec, options, wall_start);

@@ -36,8 +36,10 @@ void ChannelSample::update(const Simulation& sim, const FlumeProfile& profile,
     species_[i] = p.species()[i];
     max_speed_m_s_ = std::max(max_speed_m_s_, speed_m_s_[i]);
   }
-  view_ = GrainSample{x_m_, height_m_, mass_kg_, radius_m_, speed_m_s_, species_, in_contact_, velocity_x_m_s_,
-                      std::span<const std::string>(species_names.data(), species_names.size())};
+  view_ = GrainSample{
+      x_m_,        height_m_,       mass_kg_,
+      radius_m_,   speed_m_s_,      species_,
+      in_contact_, velocity_x_m_s_, std::span<const std::string>(species_names.data(), species_names.size())};
 }
 
 }  // namespace scree

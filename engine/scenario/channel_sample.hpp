@@ -7,7 +7,7 @@
 
 #include "flume/flume_profile.hpp"
 #include "observables/grain_sample.hpp"
-#include "simulation.hpp"
+#include "simulation/simulation.hpp"
 
 namespace scree {
 

@@ -74,12 +74,14 @@ ScenarioModel scenario_model(const JobSpec& spec, std::size_t parallel_min_items
   for (std::size_t a = 0; a < n_materials; ++a) {
     for (std::size_t b = 0; b < n_materials; ++b) {
       const bool a_flow = a < species_count, b_flow = b < species_count;
-      if (a_flow && b_flow) m.table[a][b] = interaction_parameters(spec.contact.flow_flow);
+      if (a_flow && b_flow)
+        m.table[a][b] = interaction_parameters(spec.contact.flow_flow);
       else if ((a_flow && b == base_material) || (b_flow && a == base_material))
         m.table[a][b] = interaction_parameters(spec.contact.flow_base);
       else if ((a_flow && b == wall_material) || (b_flow && a == wall_material))
         m.table[a][b] = interaction_parameters(spec.contact.flow_wall);
-      else m.table[a][b] = interaction_parameters(spec.contact.flow_flow);  // base-wall, base-base: never evaluated
+      else
+        m.table[a][b] = interaction_parameters(spec.contact.flow_flow);  // base-wall, base-base: never evaluated
     }
   }
 
@@ -127,13 +129,13 @@ FlumeScenario build_flume_scenario(const JobSpec& spec, std::size_t parallel_min
   }
 
   std::vector<Wall> walls = geometry.walls;
-  FlumeScenario scenario{std::move(geometry),
-                         Simulation(model.settings, std::move(model.materials), model.table, std::move(store),
-                                    std::move(walls)),
-                         {},
-                         released_grains,
-                         released_mass_kg,
-                         fill_top};
+  FlumeScenario scenario{
+      std::move(geometry),
+      Simulation(model.settings, std::move(model.materials), model.table, std::move(store), std::move(walls)),
+      {},
+      released_grains,
+      released_mass_kg,
+      fill_top};
   for (const SpeciesSpec& s : spec.species) scenario.species_names.push_back(s.name);
   return scenario;
 }
@@ -145,13 +147,13 @@ FlumeScenario build_flume_scenario_from_snapshot(const JobSpec& spec, Simulation
   double mass_kg = 0.0;
   for (std::size_t i = 0; i < grains; ++i) mass_kg += snapshot.particles.mass_kg[i];
   std::vector<Wall> walls = model.geometry.walls;
-  FlumeScenario scenario{std::move(model.geometry),
-                         Simulation(model.settings, std::move(model.materials), model.table, std::move(snapshot),
-                                    std::move(walls)),
-                         {},
-                         grains,
-                         mass_kg,
-                         0.0};
+  FlumeScenario scenario{
+      std::move(model.geometry),
+      Simulation(model.settings, std::move(model.materials), model.table, std::move(snapshot), std::move(walls)),
+      {},
+      grains,
+      mass_kg,
+      0.0};
   for (const SpeciesSpec& s : spec.species) scenario.species_names.push_back(s.name);
   return scenario;
 }

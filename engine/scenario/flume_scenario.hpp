@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "flume/flume_builder.hpp"
-#include "simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "spec/job_spec.hpp"
 
 namespace scree {

@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "scenario/run_flume_job.hpp"
-#include "simulation.hpp"
+#include "simulation/simulation.hpp"
 
 namespace scree {
 

@@ -73,8 +73,9 @@ Series read_series(ArchiveReader& in) {
     s.stations.push_back(std::move(st));
   }
   const std::size_t n = s.t_s.size();
-  if (s.kinetic_energy_mean_j.size() != n || s.coordination_number.size() != n || s.coordination_number_all.size() != n ||
-      s.front_x_m.size() != n || s.segregation_alpha_mean.size() != n || s.segregation_alpha_std.size() != n)
+  if (s.kinetic_energy_mean_j.size() != n || s.coordination_number.size() != n ||
+      s.coordination_number_all.size() != n || s.front_x_m.size() != n || s.segregation_alpha_mean.size() != n ||
+      s.segregation_alpha_std.size() != n)
     in.fail("time series of different lengths");
   return s;
 }
@@ -139,19 +140,20 @@ RunCheckpoint decode_checkpoint(std::string_view bytes, const std::string& what)
     if (std::memcmp(magic, kMagic, sizeof magic) != 0) throw CheckpointError(what + ": not a Scree checkpoint");
     const auto version = in.value<std::uint32_t>();
     if (version != kFormatVersion)
-      throw CheckpointError(what + ": checkpoint format version " + std::to_string(version) + ", this scree-sim reads " +
-                            std::to_string(kFormatVersion));
+      throw CheckpointError(what + ": checkpoint format version " + std::to_string(version) +
+                            ", this scree-sim reads " + std::to_string(kFormatVersion));
     const auto kind = in.value<std::uint32_t>();
     if (kind != 1 && kind != 2) throw CheckpointError(what + ": unknown checkpoint kind " + std::to_string(kind));
     if (in.value<std::uint64_t>() != build_fingerprint())
-      throw CheckpointError(what + ": written by another build of scree-sim; continuing it need not give the same "
-                                   "result as a run from the start, so it is not used");
+      throw CheckpointError(what +
+                            ": written by another build of scree-sim; continuing it need not give the same "
+                            "result as a run from the start, so it is not used");
     const auto length = in.value<std::uint64_t>();
     const auto checksum = in.value<std::uint64_t>();
     const std::string_view payload_bytes = bytes.substr(in.offset());
     if (payload_bytes.size() != length)
-      throw CheckpointError(what + ": truncated (" + std::to_string(payload_bytes.size()) + " of " + std::to_string(length) +
-                            " payload bytes)");
+      throw CheckpointError(what + ": truncated (" + std::to_string(payload_bytes.size()) + " of " +
+                            std::to_string(length) + " payload bytes)");
     if (fnv1a64(payload_bytes) != checksum) throw CheckpointError(what + ": corrupt (checksum mismatch)");
     ArchiveReader payload(payload_bytes, what);
     RunCheckpoint c;

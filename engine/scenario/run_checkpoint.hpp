@@ -14,7 +14,7 @@
 #include <string_view>
 
 #include "observables/series_recorder.hpp"
-#include "simulation_snapshot.hpp"
+#include "simulation/simulation_snapshot.hpp"
 #include "spec/job_spec.hpp"
 
 namespace scree {
@@ -37,7 +37,7 @@ struct FlowProgress {
   double lost_mass_kg = 0.0;
   std::vector<double> lost_mass_by_species_kg;  // per species id
   std::string tank_source = "settled";
-  Series series;                        // rows recorded so far
+  Series series;  // rows recorded so far
 };
 
 struct RunCheckpoint {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/durable_file.hpp"
 #include "observables/bulk_state.hpp"
 #include "observables/deposit_profile.hpp"
 #include "observables/rest_detector.hpp"
@@ -13,7 +14,6 @@
 #include "observables/series_recorder.hpp"
 #include "scenario/channel_sample.hpp"
 #include "scenario/progress_throttle.hpp"
-#include "core/durable_file.hpp"
 #include "spec/job_spec_json.hpp"
 
 #ifndef SCREE_VERSION
@@ -38,7 +38,8 @@ std::optional<SegregationPair> segregation_pair(const JobSpec& spec) {
   if (spec.species.size() != 2) return std::nullopt;
   auto mean_d = [](const SpeciesSpec& s) { return 0.5 * (s.diameter_min_m + s.diameter_max_m); };
   const bool first_large = mean_d(spec.species[0]) >= mean_d(spec.species[1]);
-  return SegregationPair{static_cast<std::uint16_t>(first_large ? 0 : 1), static_cast<std::uint16_t>(first_large ? 1 : 0)};
+  return SegregationPair{static_cast<std::uint16_t>(first_large ? 0 : 1),
+                         static_cast<std::uint16_t>(first_large ? 1 : 0)};
 }
 
 // Share of the progress bar given to settling.
@@ -58,7 +59,8 @@ SeriesSettings series_settings_for(const JobSpec& spec, const FlumeProfile& prof
   s.station_x_m = spec.observables.stations_x_m;
   s.station.channel_width_m = spec.flume.width_m;
   if (!spec.observables.stations_x_m.empty())
-    s.station.g_normal_m_s2 = 9.81 * std::cos(profile.angle_rad(profile.segment_at(spec.observables.stations_x_m.front())));
+    s.station.g_normal_m_s2 =
+        9.81 * std::cos(profile.angle_rad(profile.segment_at(spec.observables.stations_x_m.front())));
   s.segregation = segregation_pair(spec);
   s.segregation_bin_width_m = spec.observables.segregation_bin_width_m;
   return s;
@@ -149,7 +151,7 @@ class FlumeRun {
       check_state(sample, "while settling the tank");
       const double t = sim.time_s();
       if (!reporter_.report(sim, "settling", t, spec_.run.settle_max_time_s,
-                                  kSettleShare * t / spec_.run.settle_max_time_s, moving_steps_))
+                            kSettleShare * t / spec_.run.settle_max_time_s, moving_steps_))
         throw RunCancelled();
       if (rest.update(t, sample.view().speed_m_s)) {
         progress_.settle_at_rest = true;
@@ -190,7 +192,7 @@ class FlumeRun {
         if (!progress_.gate_open) target = std::min(target, spec_.flume.tank.gate_open_time_s);
         advance(t0 + target);
         if (!reporter_.report(sim, "flowing", sim.time_s() - t0, end,
-                                    kSettleShare + (1 - kSettleShare) * (sim.time_s() - t0) / end, moving_steps_))
+                              kSettleShare + (1 - kSettleShare) * (sim.time_s() - t0) / end, moving_steps_))
           throw RunCancelled();
       }
       open_gate_if_due(t_out);
@@ -243,10 +245,10 @@ class FlumeRun {
   void maybe_checkpoint() {
     if (hooks_.checkpoint_path.empty()) return;
     const Simulation& sim = scenario_.simulation;
-    const bool by_sim = hooks_.checkpoint_every_s > 0.0 &&
-                        sim.time_s() - last_checkpoint_sim_s_ >= hooks_.checkpoint_every_s - 1e-12;
-    const bool by_wall = hooks_.checkpoint_every_wall_s > 0.0 &&
-                         elapsed_s(last_checkpoint_wall_) >= hooks_.checkpoint_every_wall_s;
+    const bool by_sim =
+        hooks_.checkpoint_every_s > 0.0 && sim.time_s() - last_checkpoint_sim_s_ >= hooks_.checkpoint_every_s - 1e-12;
+    const bool by_wall =
+        hooks_.checkpoint_every_wall_s > 0.0 && elapsed_s(last_checkpoint_wall_) >= hooks_.checkpoint_every_wall_s;
     if (!by_sim && !by_wall) return;
     progress_.series = recorder_.series();
     const RunCheckpoint c{CheckpointKind::checkpoint, checkpoint_spec_text(spec_), progress_, sim.snapshot()};

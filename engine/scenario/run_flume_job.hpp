@@ -12,19 +12,19 @@
 #include "observables/result_document.hpp"
 #include "scenario/flume_scenario.hpp"
 #include "scenario/run_checkpoint.hpp"
-#include "scenario/tank_cache.hpp"
 #include "scenario/settled_state.hpp"
+#include "scenario/tank_cache.hpp"
 #include "spec/job_spec.hpp"
 
 namespace scree {
 
 struct RunProgress {
-  std::string phase;                // "settling" or "flowing"
-  double time_s = 0.0;              // simulated time of the phase (flowing: since the gate opened)
-  double end_time_s = 0.0;          // the phase's limit
-  double fraction = 0.0;            // overall progress estimate in [0, 1]
+  std::string phase;        // "settling" or "flowing"
+  double time_s = 0.0;      // simulated time of the phase (flowing: since the gate opened)
+  double end_time_s = 0.0;  // the phase's limit
+  double fraction = 0.0;    // overall progress estimate in [0, 1]
   double particle_steps_per_s = 0.0;
-  double eta_s = 0.0;               // wall-clock estimate to the end (s); 0 when unknown
+  double eta_s = 0.0;  // wall-clock estimate to the end (s); 0 when unknown
   std::size_t moving_particles = 0;
   double kinetic_energy_mean_j = 0.0;
 };
@@ -56,7 +56,7 @@ struct RunHooks {
   std::shared_ptr<const RunCheckpoint> resume_from;
   // Notes that do not stop the run (a cache or checkpoint that could not be written).
   std::function<void(const std::string&)> on_warning;
-  int threads = 0;  // 0: OpenMP default
+  int threads = 0;                     // 0: OpenMP default
   std::size_t parallel_min_items = 0;  // 0: the engine's default (see SimulationSettings)
 };
 

@@ -131,8 +131,8 @@ SettledState capture_state(const Simulation& sim, const std::vector<std::string>
   s.particles.reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = p.radius_m()[i];
-    s.particles.push_back({p.position_m()[i], r, density_for_mass(p.mass_kg()[i], r), p.species()[i],
-                           p.material()[i], p.is_fixed(i)});
+    s.particles.push_back(
+        {p.position_m()[i], r, density_for_mass(p.mass_kg()[i], r), p.species()[i], p.material()[i], p.is_fixed(i)});
   }
   for (std::size_t w = 0; w < sim.walls().size(); ++w) {
     if (!sim.wall_active(w)) continue;
@@ -158,11 +158,17 @@ nlohmann::json to_json(const SettledState& s) {
   j["species_names"] = s.species_names;
   j["materials"] = nlohmann::json::array();
   for (const SettledMaterial& m : s.materials)
-    j["materials"].push_back({{"name", m.name}, {"youngs_modulus_pa", m.youngs_modulus_pa}, {"poisson_ratio", m.poisson_ratio}});
+    j["materials"].push_back(
+        {{"name", m.name}, {"youngs_modulus_pa", m.youngs_modulus_pa}, {"poisson_ratio", m.poisson_ratio}});
   nlohmann::json& particles = j["particles"] = nlohmann::json::array();
   for (const SettledParticle& p : s.particles)
-    particles.push_back({{"x", p.position_m.x()}, {"y", p.position_m.y()}, {"z", p.position_m.z()}, {"r", p.radius_m},
-                         {"density", p.density_kg_m3}, {"species", p.species}, {"material", p.material},
+    particles.push_back({{"x", p.position_m.x()},
+                         {"y", p.position_m.y()},
+                         {"z", p.position_m.z()},
+                         {"r", p.radius_m},
+                         {"density", p.density_kg_m3},
+                         {"species", p.species},
+                         {"material", p.material},
                          {"fixed", p.fixed}});
   nlohmann::json& walls = j["walls"] = nlohmann::json::array();
   for (const SettledWall& w : s.walls) {
@@ -303,8 +309,9 @@ FlumeScenario build_flume_scenario_from_state(const JobSpec& spec, const Settled
   // ... and the same time step and skin (derived from the same particles and materials).
   auto differs = [](double a, double b) { return std::abs(a - b) > 1e-12 * std::abs(b); };
   if (differs(state.time_step_s, sim.time_step_s()))
-    errors.push_back({"/time_step_s", "the state was written with time step " + spec_json::format_number(state.time_step_s) +
-                                          " s; the job spec gives " + spec_json::format_number(sim.time_step_s()) + " s"});
+    errors.push_back({"/time_step_s", "the state was written with time step " +
+                                          spec_json::format_number(state.time_step_s) + " s; the job spec gives " +
+                                          spec_json::format_number(sim.time_step_s()) + " s"});
   if (differs(state.skin_m, sim.skin_m()))
     errors.push_back({"/skin_m", "the state was written with skin " + spec_json::format_number(state.skin_m) +
                                      " m; the job spec gives " + spec_json::format_number(sim.skin_m()) + " m"});

@@ -26,8 +26,7 @@ std::string TankCache::key_text(const JobSpec& spec) {
 
 std::string TankCache::path_for(const JobSpec& spec) const {
   char name[48];
-  std::snprintf(name, sizeof name, "%016llx-%016llx.tank",
-                static_cast<unsigned long long>(fnv1a64(key_text(spec))),
+  std::snprintf(name, sizeof name, "%016llx-%016llx.tank", static_cast<unsigned long long>(fnv1a64(key_text(spec))),
                 static_cast<unsigned long long>(build_fingerprint()));
   return (fs::path(directory_) / name).string();
 }

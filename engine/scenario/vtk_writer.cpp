@@ -88,8 +88,7 @@ void VtkSeriesWriter::write_frame(const Simulation& sim, double time_s, std::siz
   frames_.emplace_back(time_s, name);
   std::ofstream pvd(dir_ / "grains.pvd");
   pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-  for (const auto& [t, file] : frames_)
-    pvd << "<DataSet timestep=\"" << t << "\" file=\"" << file << "\"/>\n";
+  for (const auto& [t, file] : frames_) pvd << "<DataSet timestep=\"" << t << "\" file=\"" << file << "\"/>\n";
   pvd << "</Collection>\n</VTKFile>\n";
 }
 

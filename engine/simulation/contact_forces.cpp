@@ -10,7 +10,7 @@
 #include "contact/rolling_resistance.hpp"
 #include "contact/tangential_history.hpp"
 #include "core/parallel_for.hpp"
-#include "simulation.hpp"
+#include "simulation/simulation.hpp"
 
 namespace scree {
 
@@ -20,12 +20,12 @@ namespace {
 // histories would otherwise make the compiler reload every vector's data pointer in the loops.
 struct PairLoopArrays {
   std::size_t moving = 0;
-  const Vec3* x = nullptr;        // positions (m)
-  const double* r = nullptr;      // radii (m)
-  const double* m = nullptr;      // masses (kg)
+  const Vec3* x = nullptr;    // positions (m)
+  const double* r = nullptr;  // radii (m)
+  const double* m = nullptr;  // masses (kg)
   const std::uint16_t* mat = nullptr;
-  const Vec3* ve = nullptr;       // velocities the forces see (m/s)
-  const Vec3* we = nullptr;       // angular velocities the forces see (rad/s)
+  const Vec3* ve = nullptr;  // velocities the forces see (m/s)
+  const Vec3* we = nullptr;  // angular velocities the forces see (rad/s)
   const std::uint32_t* owner = nullptr;
   const std::uint32_t* partner = nullptr;
   const std::uint32_t* partner_slot = nullptr;
@@ -44,8 +44,8 @@ struct PairLoopArrays {
 // only advances for a touching one: no branch on a flag that follows no pattern. The one branch
 // is taken only when a contact has just opened (rare, so predicted): its history is cleared and
 // the gather skips its partner slot by its flag, so its force slots need no writing.
-inline std::size_t next_touching_block(const PairLoopArrays& a, std::size_t& next, std::size_t end,
-                                       PairBlock& block, std::uint32_t* pair_of) {
+inline std::size_t next_touching_block(const PairLoopArrays& a, std::size_t& next, std::size_t end, PairBlock& block,
+                                       std::uint32_t* pair_of) {
   std::size_t count = 0;
   for (; next < end && count < kPairBlock; ++next) {
     const std::uint32_t i = a.owner[next], j = a.partner[next];
@@ -225,18 +225,19 @@ void Simulation::wall_forces(double history_dt, std::size_t first_particle, std:
     // The wall is rigid and of infinite mass: R* = r_i, m* = m_i.
     const NormalContact normal = hertz_normal(overlap, vn, r[i], m[i], c, pull);
     ContactHistory& h = wall_history_[k];
-    const Vec3 ft = tangential_history_force(h.shear_m, n, vt, history_dt, normal.force_n,
-                                             normal.contact_radius_m, normal.damping_n_s_m, c,
-                                             settings_.tangential_coulomb, settings_.history_frame);
-    const Vec3 roll = Rolling::compute(h.rolling_torque_n_m, n, we[i], history_dt, normal, r[i], c,
-                                       settings_.history_frame);
+    const Vec3 ft =
+        tangential_history_force(h.shear_m, n, vt, history_dt, normal.force_n, normal.contact_radius_m,
+                                 normal.damping_n_s_m, c, settings_.tangential_coulomb, settings_.history_frame);
+    const Vec3 roll =
+        Rolling::compute(h.rolling_torque_n_m, n, we[i], history_dt, normal, r[i], c, settings_.history_frame);
     double force_normal_n = normal.force_n;
     if (c.cohesion_energy_density_j_m3 > 0.0)
       force_normal_n -= sjkr_cohesion_force_n(c.cohesion_energy_density_j_m3, plane_intersection_area_m2(dist, r[i]));
     wall_force_n_[k] = force_normal_n * n + ft;
     wall_torque_n_m_[k] = -arm * n.cross(ft) + roll;
   };
-  for (std::uint32_t k = wall_contact_start_[first_particle]; k < wall_contact_start_[end_particle]; ++k) wall_contact(k);
+  for (std::uint32_t k = wall_contact_start_[first_particle]; k < wall_contact_start_[end_particle]; ++k)
+    wall_contact(k);
 }
 
 void Simulation::gather_forces(double half_kick_dt_s, std::size_t first_particle, std::size_t end_particle) {

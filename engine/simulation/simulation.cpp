@@ -1,4 +1,4 @@
-#include "simulation.hpp"
+#include "simulation/simulation.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -31,8 +31,8 @@ FieldErrors SimulationSettings::validate() const {
 }
 
 Simulation::Simulation(SimulationSettings settings, std::vector<Material> materials,
-                       const std::vector<std::vector<InteractionParameters>>& interactions,
-                       ParticleStore particles, std::vector<Wall> walls)
+                       const std::vector<std::vector<InteractionParameters>>& interactions, ParticleStore particles,
+                       std::vector<Wall> walls)
     : settings_(std::move(settings)),
       materials_(std::move(materials)),
       pairs_table_(materials_, interactions, settings_.damping_model),
@@ -66,20 +66,18 @@ void Simulation::validate_inputs() {
   const double rayleigh = min_rayleigh_time_s(particles_, materials_);
   if (settings_.time_step_s > 0.0) {
     if (settings_.time_step_s > kMaxRayleighFraction * rayleigh) {
-      throw InvalidInput({{"/time_step_s",
-                           "time step " + std::to_string(settings_.time_step_s) +
-                               " s is unstable for these materials: it must be <= " +
-                               std::to_string(kMaxRayleighFraction * rayleigh) +
-                               " s (50% of the smallest Rayleigh time " +
-                               std::to_string(rayleigh) + " s)"}});
+      throw InvalidInput(
+          {{"/time_step_s",
+            "time step " + std::to_string(settings_.time_step_s) +
+                " s is unstable for these materials: it must be <= " + std::to_string(kMaxRayleighFraction * rayleigh) +
+                " s (50% of the smallest Rayleigh time " + std::to_string(rayleigh) + " s)"}});
     }
     dt_s_ = settings_.time_step_s;
   } else {
     dt_s_ = std::isfinite(rayleigh) ? settings_.rayleigh_fraction * rayleigh : 1e-5;
   }
   double r_min = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < particles_.moving_count(); ++i)
-    r_min = std::min(r_min, particles_.radius_m()[i]);
+  for (std::size_t i = 0; i < particles_.moving_count(); ++i) r_min = std::min(r_min, particles_.radius_m()[i]);
   skin_m_ = settings_.skin_m > 0.0 ? settings_.skin_m : (std::isfinite(r_min) ? 0.4 * r_min : 1e-3);
 }
 
@@ -112,15 +110,15 @@ namespace {
 
 // The arrays of the drift as plain pointers.
 struct DriftArrays {
-  Vec3* x;                      // positions (m)
-  Vec3* v;                      // velocities (m/s)
-  Vec3* w;                      // angular velocities (rad/s)
-  const Vec3* f;                // forces (N)
-  const Vec3* t;                // torques (N m)
-  const double* inv_m;          // 1/kg
-  const double* inv_i;          // 1/(kg m^2)
-  Vec3* eval_v;                 // velocities the next forces see (m/s)
-  Vec3* eval_w;                 // angular velocities the next forces see (rad/s)
+  Vec3* x;                        // positions (m)
+  Vec3* v;                        // velocities (m/s)
+  Vec3* w;                        // angular velocities (rad/s)
+  const Vec3* f;                  // forces (N)
+  const Vec3* t;                  // torques (N m)
+  const double* inv_m;            // 1/kg
+  const double* inv_i;            // 1/(kg m^2)
+  Vec3* eval_v;                   // velocities the next forces see (m/s)
+  Vec3* eval_w;                   // angular velocities the next forces see (rad/s)
   const Vec3* position_at_build;  // positions at the last list build (m)
 };
 
@@ -161,8 +159,16 @@ void Simulation::step() {
   // The drift also checks the Verlet-list displacement (one parallel loop, one barrier, instead
   // of a second pass over the positions).
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-  DriftArrays arrays{x.data(), v.data(), w.data(), f.data(), t.data(), inv_m.data(), inv_i.data(),
-                     eval_velocity_m_s_.data(), eval_angular_velocity_rad_s_.data(), position_at_build_m_.data()};
+  DriftArrays arrays{x.data(),
+                     v.data(),
+                     w.data(),
+                     f.data(),
+                     t.data(),
+                     inv_m.data(),
+                     inv_i.data(),
+                     eval_velocity_m_s_.data(),
+                     eval_angular_velocity_rad_s_.data(),
+                     position_at_build_m_.data()};
   std::atomic<bool> rebuild{false};
   parallel_region(step_uses_team(), [&](std::size_t thread, std::size_t threads) {
     const std::size_t begin = thread_first_particle(thread, threads);
@@ -328,8 +334,8 @@ SimulationSnapshot Simulation::snapshot() const {
 }
 
 Simulation::Simulation(SimulationSettings settings, std::vector<Material> materials,
-                       const std::vector<std::vector<InteractionParameters>>& interactions,
-                       SimulationSnapshot snap, std::vector<Wall> walls)
+                       const std::vector<std::vector<InteractionParameters>>& interactions, SimulationSnapshot snap,
+                       std::vector<Wall> walls)
     : settings_(std::move(settings)),
       materials_(std::move(materials)),
       pairs_table_(materials_, interactions, settings_.damping_model),
@@ -440,8 +446,10 @@ Diagnostics Simulation::diagnostics() const {
   const auto inertia = particles_.inertia_kg_m2();
   d.time_s = time_s_;
   d.moving_particles = nm;
-  d.kinetic_energy_translational_j = deterministic_sum(nm, [&](std::size_t i) { return 0.5 * m[i] * v[i].squaredNorm(); });
-  d.kinetic_energy_rotational_j = deterministic_sum(nm, [&](std::size_t i) { return 0.5 * inertia[i] * w[i].squaredNorm(); });
+  d.kinetic_energy_translational_j =
+      deterministic_sum(nm, [&](std::size_t i) { return 0.5 * m[i] * v[i].squaredNorm(); });
+  d.kinetic_energy_rotational_j =
+      deterministic_sum(nm, [&](std::size_t i) { return 0.5 * inertia[i] * w[i].squaredNorm(); });
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     if (!pair_touching_[k]) continue;
     if (pairs_.partner[k] < nm)
@@ -475,20 +483,20 @@ double Simulation::potential_energy_j() const {
 MemoryUsage Simulation::memory_usage() const {
   MemoryUsage u;
   const std::size_t n = particles_.size();
-  u.particle_bytes = particles_.bytes_per_particle() * n +
-                     (eval_velocity_m_s_.capacity() + eval_angular_velocity_rad_s_.capacity() +
-                      position_at_build_m_.capacity() + owner_force_sum_n_.capacity() +
-                      owner_torque_sum_n_m_.capacity() + sort_scratch_.capacity()) * sizeof(Vec3) +
-                     grid_.capacity_bytes() + sort_grid_.capacity_bytes();
+  u.particle_bytes =
+      particles_.bytes_per_particle() * n +
+      (eval_velocity_m_s_.capacity() + eval_angular_velocity_rad_s_.capacity() + position_at_build_m_.capacity() +
+       owner_force_sum_n_.capacity() + owner_torque_sum_n_m_.capacity() + sort_scratch_.capacity()) *
+          sizeof(Vec3) +
+      grid_.capacity_bytes() + sort_grid_.capacity_bytes();
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
   u.contact_bytes = bytes(pairs_.owner) + bytes(pairs_.partner) + bytes(pairs_.owner_start) +
-                    bytes(pairs_.partner_start) + bytes(pairs_.partner_pairs) + bytes(pairs_.partner_slot) + bytes(pair_history_) +
-                    bytes(pair_touching_) +
-                    bytes(partner_touching_) + bytes(partner_force_n_) + bytes(partner_torque_n_m_) +
-                    bytes(wall_contact_start_) +
-                    bytes(wall_contact_particle_) + bytes(wall_contact_wall_) + bytes(wall_history_) +
-                    bytes(wall_touching_) + bytes(wall_force_n_) + bytes(wall_torque_n_m_) +
-                    bytes(pairs_.partner_fill) + pair_snapshot_.capacity_bytes() + wall_snapshot_.capacity_bytes();
+                    bytes(pairs_.partner_start) + bytes(pairs_.partner_pairs) + bytes(pairs_.partner_slot) +
+                    bytes(pair_history_) + bytes(pair_touching_) + bytes(partner_touching_) + bytes(partner_force_n_) +
+                    bytes(partner_torque_n_m_) + bytes(wall_contact_start_) + bytes(wall_contact_particle_) +
+                    bytes(wall_contact_wall_) + bytes(wall_history_) + bytes(wall_touching_) + bytes(wall_force_n_) +
+                    bytes(wall_torque_n_m_) + bytes(pairs_.partner_fill) + pair_snapshot_.capacity_bytes() +
+                    wall_snapshot_.capacity_bytes();
   u.pairs = pairs_.size();
   return u;
 }

@@ -26,7 +26,7 @@
 #include "neighbor/pair_list.hpp"
 #include "particles/material.hpp"
 #include "particles/particle_store.hpp"
-#include "simulation_snapshot.hpp"
+#include "simulation/simulation_snapshot.hpp"
 
 namespace scree {
 
@@ -70,7 +70,8 @@ struct Diagnostics {
   std::size_t contacts_moving_wall = 0;    // touching particle-wall contacts
   // Mean contacts per moving particle among moving particles only (grain-grain).
   double coordination_moving() const {
-    return moving_particles ? 2.0 * static_cast<double>(contacts_moving_moving) / static_cast<double>(moving_particles) : 0.0;
+    return moving_particles ? 2.0 * static_cast<double>(contacts_moving_moving) / static_cast<double>(moving_particles)
+                            : 0.0;
   }
   // Mean contacts per moving particle counting fixed particles and walls too.
   double coordination_all() const {
@@ -92,14 +93,14 @@ class Simulation {
   // interactions[a][b] (a <= b read) are the contact parameters of materials a and b.
   // Throws InvalidInput on bad settings, materials, walls, particles or an unstable time step.
   Simulation(SimulationSettings settings, std::vector<Material> materials,
-             const std::vector<std::vector<InteractionParameters>>& interactions,
-             ParticleStore particles, std::vector<Wall> walls);
+             const std::vector<std::vector<InteractionParameters>>& interactions, ParticleStore particles,
+             std::vector<Wall> walls);
   // Continues a run from snapshot(): the same settings, materials, interactions and walls as the
   // simulation that took it give bitwise the steps it would have taken. Throws InvalidInput when
   // the snapshot does not fit them (wall count, time step, particle arrays).
   Simulation(SimulationSettings settings, std::vector<Material> materials,
-             const std::vector<std::vector<InteractionParameters>>& interactions,
-             SimulationSnapshot snapshot, std::vector<Wall> walls);
+             const std::vector<std::vector<InteractionParameters>>& interactions, SimulationSnapshot snapshot,
+             std::vector<Wall> walls);
 
   // The whole state between two steps (see simulation_snapshot.hpp).
   SimulationSnapshot snapshot() const;
@@ -176,7 +177,7 @@ class Simulation {
   // own plus a per-particle share.
   std::size_t thread_first_particle(std::size_t thread, std::size_t threads) const;
   bool step_uses_team() const;  // whether the per-step loops run on the team (all or none)
-  void refresh();  // rebuild and recompute forces at the current state, no history increment
+  void refresh();               // rebuild and recompute forces at the current state, no history increment
   void spatial_sort();
   void collect_pair_histories(HistorySnapshot& snap) const;  // touching pairs' histories, by ids
 

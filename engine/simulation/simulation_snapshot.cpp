@@ -1,4 +1,4 @@
-#include "simulation_snapshot.hpp"
+#include "simulation/simulation_snapshot.hpp"
 
 #include <limits>
 
@@ -64,7 +64,8 @@ void write_snapshot(ArchiveWriter& out, const SimulationSnapshot& s) {
   out.value<std::uint64_t>(p.next_id);
   for (const auto* v : {&p.position_m, &p.velocity_m_s, &p.angular_velocity_rad_s, &p.force_n, &p.torque_n_m})
     write_vec3s(out, *v);
-  for (const auto* v : {&p.radius_m, &p.mass_kg, &p.inverse_mass_per_kg, &p.inertia_kg_m2, &p.inverse_inertia_per_kg_m2})
+  for (const auto* v :
+       {&p.radius_m, &p.mass_kg, &p.inverse_mass_per_kg, &p.inertia_kg_m2, &p.inverse_inertia_per_kg_m2})
     out.vector(*v);
   out.vector(p.material);
   out.vector(p.species);

@@ -24,13 +24,13 @@ struct SimulationSnapshot {
   double skin_m = 0.0;       // Verlet skin (m)
   std::uint64_t steps = 0, rebuilds = 0;
   ParticleArrays particles;
-  std::vector<Vec3> position_at_build_m;   // moving particles, store order (m)
-  std::vector<std::uint8_t> wall_active;   // per wall
-  std::vector<Vec3> wall_vertices_m;       // 4 per wall (Wall::vertex_slots), after any motion
-  std::vector<Vec3> wall_velocity_m_s;     // per wall
-  std::vector<double> wall_moved_m;        // per wall, distance moved since the last list build
-  std::vector<ContactState> pair_contacts; // touching particle pairs
-  std::vector<ContactState> wall_contacts; // touching particle-wall contacts
+  std::vector<Vec3> position_at_build_m;    // moving particles, store order (m)
+  std::vector<std::uint8_t> wall_active;    // per wall
+  std::vector<Vec3> wall_vertices_m;        // 4 per wall (Wall::vertex_slots), after any motion
+  std::vector<Vec3> wall_velocity_m_s;      // per wall
+  std::vector<double> wall_moved_m;         // per wall, distance moved since the last list build
+  std::vector<ContactState> pair_contacts;  // touching particle pairs
+  std::vector<ContactState> wall_contacts;  // touching particle-wall contacts
 };
 
 void write_snapshot(ArchiveWriter& out, const SimulationSnapshot& s);

@@ -25,20 +25,20 @@
 namespace scree {
 
 struct JobCostModel {
-  double bytes_per_moving_grain = 1559.0;         // B; grains, their contacts and neighbour lists
-  double bytes_per_fixed_sphere = 264.0;          // B; base spheres are stored as particles
-  double process_base_bytes = 64.0 * (1 << 20);   // B; program, libraries, result buffers
-  double particle_steps_per_cpu_s = 5.0e6;        // moving-particle-steps per CPU-second
+  double bytes_per_moving_grain = 1559.0;        // B; grains, their contacts and neighbour lists
+  double bytes_per_fixed_sphere = 264.0;         // B; base spheres are stored as particles
+  double process_base_bytes = 64.0 * (1 << 20);  // B; program, libraries, result buffers
+  double particle_steps_per_cpu_s = 5.0e6;       // moving-particle-steps per CPU-second
 };
 
 struct JobCostEstimate {
-  double moving_grains = 0.0;   // expected count (a double: a bad spec may ask for 1e11)
-  double fixed_spheres = 0.0;   // base spheres
+  double moving_grains = 0.0;  // expected count (a double: a bad spec may ask for 1e11)
+  double fixed_spheres = 0.0;  // base spheres
   double time_step_s = 0.0;
   double steps = 0.0;           // settling and flow, to the end time
   double particle_steps = 0.0;  // moving grains x steps
   double memory_bytes = 0.0;
-  double cpu_s = 0.0;           // CPU-seconds at the model's throughput
+  double cpu_s = 0.0;  // CPU-seconds at the model's throughput
   double cpu_hours() const { return cpu_s / 3600.0; }
   // JSON pointers to the field most responsible for each figure (the one that is furthest from a
   // lab-scale value: a grain size or a mass, an end time or a time step), so that a refusal can

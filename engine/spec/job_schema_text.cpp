@@ -6,8 +6,6 @@
 
 namespace scree {
 
-std::string_view job_schema_text() {
-  return {spec_json::kJobSchemaText, sizeof spec_json::kJobSchemaText - 1};
-}
+std::string_view job_schema_text() { return {spec_json::kJobSchemaText, sizeof spec_json::kJobSchemaText - 1}; }
 
 }  // namespace scree

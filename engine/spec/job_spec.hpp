@@ -112,17 +112,17 @@ struct ContactSpec {
 struct AtRestSpec {
   std::string rule = "speed_quantile";
   double max_speed_m_s = 0.01;
-  double quantile = 0.99;        // in (0, 1]
-  double cap_speed_m_s = 0.1;    // 0: no cap
+  double quantile = 0.99;      // in (0, 1]
+  double cap_speed_m_s = 0.1;  // 0: no cap
   double hold_s = 0.2;
-  double min_time_s = 0.5;       // never stop the phase earlier than this
+  double min_time_s = 0.5;  // never stop the phase earlier than this
 
   bool operator==(const AtRestSpec&) const = default;
 };
 
 struct RunSpec {
   double end_time_s = 10.0;
-  double time_step_s = 0.0;        // 0: automatic (0.2 x smallest Rayleigh time)
+  double time_step_s = 0.0;  // 0: automatic (0.2 x smallest Rayleigh time)
   std::uint64_t seed = 1;
   double output_interval_s = 0.05;
   double settle_max_time_s = 3.0;  // limit of the settling phase in the closed tank

@@ -51,8 +51,7 @@ void parse_contact(const nlohmann::json* value, ContactSpec& contact, FieldError
   r.finish();
 }
 
-void parse_at_rest(const nlohmann::json* value, const std::string& pointer, AtRestSpec& at_rest,
-                   FieldErrors& errors) {
+void parse_at_rest(const nlohmann::json* value, const std::string& pointer, AtRestSpec& at_rest, FieldErrors& errors) {
   ObjectReader r(value, pointer, errors);
   r.choice("rule", at_rest.rule, {"speed_quantile", "max_speed"});
   r.number("max_speed_m_s", at_rest.max_speed_m_s, Bounds::positive());

@@ -52,12 +52,9 @@ json flume_json(const FlumeSpec& f) {
 }
 
 json at_rest_json(const AtRestSpec& a) {
-  return {{"rule", a.rule},
-          {"max_speed_m_s", a.max_speed_m_s},
-          {"quantile", a.quantile},
-          {"cap_speed_m_s", a.cap_speed_m_s},
-          {"hold_s", a.hold_s},
-          {"min_time_s", a.min_time_s}};
+  return {{"rule", a.rule},         {"max_speed_m_s", a.max_speed_m_s},
+          {"quantile", a.quantile}, {"cap_speed_m_s", a.cap_speed_m_s},
+          {"hold_s", a.hold_s},     {"min_time_s", a.min_time_s}};
 }
 
 json run_json(const RunSpec& r) {

@@ -16,8 +16,8 @@ bool Bounds::contains(double value) const {
 
 std::string Bounds::describe() const {
   if (lower != Edge::none && upper != Edge::none) {
-    return std::string("must be in ") + (lower == Edge::inclusive ? "[" : "(") + format_number(lower_value) +
-           ", " + format_number(upper_value) + (upper == Edge::inclusive ? "]" : ")");
+    return std::string("must be in ") + (lower == Edge::inclusive ? "[" : "(") + format_number(lower_value) + ", " +
+           format_number(upper_value) + (upper == Edge::inclusive ? "]" : ")");
   }
   if (lower != Edge::none) {
     return std::string("must be ") + (lower == Edge::inclusive ? ">= " : "> ") + format_number(lower_value);
@@ -47,9 +47,7 @@ void ObjectReader::error(std::string_view key, std::string message) {
   errors_.push_back({pointer_to(key), std::move(message)});
 }
 
-bool ObjectReader::has(std::string_view key) const {
-  return object_ != nullptr && object_->contains(key);
-}
+bool ObjectReader::has(std::string_view key) const { return object_ != nullptr && object_->contains(key); }
 
 const nlohmann::json* ObjectReader::present(std::string_view key, Need need) {
   if (!usable_) return nullptr;

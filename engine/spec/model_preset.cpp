@@ -39,8 +39,9 @@ void apply_model_preset(const nlohmann::json& doc, JobSpec& spec, FieldErrors& e
     const nlohmann::json* explicit_value = given(doc, f.section, f.field);
     if (explicit_value != nullptr && explicit_value->is_string() && explicit_value->get<std::string>() != f.value) {
       errors.push_back({std::string("/") + f.section + "/" + f.field,
-                        "\"" + explicit_value->get<std::string>() + "\" conflicts with contact.preset \"liggghts-3.8\", which sets \"" +
-                            f.value + "\" (leave the field out, or drop the preset)"});
+                        "\"" + explicit_value->get<std::string>() +
+                            "\" conflicts with contact.preset \"liggghts-3.8\", which sets \"" + f.value +
+                            "\" (leave the field out, or drop the preset)"});
       continue;
     }
     *slot(spec, f.section, f.field) = f.value;

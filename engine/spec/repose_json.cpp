@@ -27,8 +27,8 @@ void parse_fit(const nlohmann::json* value, const std::string& pointer, ReposeFi
   const bool low_ok = r.number("flank_low_fraction", fit.flank_low_fraction, kLowFraction);
   const bool high_ok = r.number("flank_high_fraction", fit.flank_high_fraction, kHighFraction);
   if (r.usable() && low_ok && high_ok && !(fit.flank_low_fraction < fit.flank_high_fraction))
-    r.error("flank_high_fraction",
-            "must be > flank_low_fraction (" + format_number(fit.flank_low_fraction) + "): the flank lies between them");
+    r.error("flank_high_fraction", "must be > flank_low_fraction (" + format_number(fit.flank_low_fraction) +
+                                       "): the flank lies between them");
   r.finish();
 }
 
@@ -55,9 +55,9 @@ void check_repose_sizes(const JobSpec& spec, FieldErrors& errors) {
   const double cylinder = repose::cylinder_diameter_m(spec);
   const bool cylinder_ok = !(rp.cylinder_diameter_m > 0.0 && cylinder < 2.0 * d_max);
   if (!cylinder_ok)
-    errors.push_back({"/repose/cylinder_diameter_m",
-                      "must be >= 2 x the largest grain diameter (" + format_number(2.0 * d_max) +
-                          " m), or 0 (automatic: 10 x); a heap needs many grains across"});
+    errors.push_back(
+        {"/repose/cylinder_diameter_m", "must be >= 2 x the largest grain diameter (" + format_number(2.0 * d_max) +
+                                            " m), or 0 (automatic: 10 x); a heap needs many grains across"});
   if (rp.cylinder_height_m > 0.0 && rp.cylinder_height_m < d_max)
     errors.push_back({"/repose/cylinder_height_m", "must be >= the largest grain diameter (" + format_number(d_max) +
                                                        " m), or 0 (automatic: as tall as the loose fill)"});
@@ -68,9 +68,9 @@ void check_repose_sizes(const JobSpec& spec, FieldErrors& errors) {
     errors.push_back({"/repose/plate_diameter_m", "must be > the cylinder diameter (" + format_number(cylinder) +
                                                       " m), or 0 (automatic: 4 x the cylinder)"});
   if (rp.base.kind == "particles" && rp.base.diameter_m > 0.25 * cylinder)
-    errors.push_back({"/repose/base/diameter_m",
-                      "must be <= a quarter of the cylinder diameter (" + format_number(0.25 * cylinder) +
-                          " m): the plate's roughness must be finer than the heap"});
+    errors.push_back({"/repose/base/diameter_m", "must be <= a quarter of the cylinder diameter (" +
+                                                     format_number(0.25 * cylinder) +
+                                                     " m): the plate's roughness must be finer than the heap"});
 }
 
 }  // namespace

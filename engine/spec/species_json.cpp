@@ -15,9 +15,8 @@ constexpr double kFractionSumTolerance = 1e-6;
 
 bool valid_species_name(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-           return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
-                  c == '-';
-         });
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
 }
 
 // Reads the classes; returns true when every class is valid on its own, so that the checks
@@ -48,9 +47,8 @@ bool parse_sieve_classes(const nlohmann::json& list, const std::string& pointer,
 void check_sieve_classes(const std::vector<SieveClass>& classes, const std::string& pointer, FieldErrors& errors) {
   std::vector<std::size_t> order(classes.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return classes[a].diameter_min_m < classes[b].diameter_min_m;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return classes[a].diameter_min_m < classes[b].diameter_min_m; });
   for (std::size_t j = 1; j < order.size(); ++j) {
     const SieveClass& below = classes[order[j - 1]];
     if (classes[order[j]].diameter_min_m < below.diameter_max_m) {
@@ -76,12 +74,12 @@ void apply_sieve_envelope(ObjectReader& r, SpeciesSpec& species, bool min_ok, bo
     max_m = std::max(max_m, c.diameter_max_m);
   }
   if (r.has("diameter_min_m") && min_ok && species.diameter_min_m != min_m) {
-    r.error("diameter_min_m", "must equal the smallest sieve class diameter_min_m (" + format_number(min_m) +
-                                  "), or be omitted");
+    r.error("diameter_min_m",
+            "must equal the smallest sieve class diameter_min_m (" + format_number(min_m) + "), or be omitted");
   }
   if (r.has("diameter_max_m") && max_ok && species.diameter_max_m != max_m) {
-    r.error("diameter_max_m", "must equal the largest sieve class diameter_max_m (" + format_number(max_m) +
-                                  "), or be omitted");
+    r.error("diameter_max_m",
+            "must equal the largest sieve class diameter_max_m (" + format_number(max_m) + "), or be omitted");
   }
   species.diameter_min_m = min_m;
   species.diameter_max_m = max_m;
@@ -157,9 +155,9 @@ std::vector<SpeciesSpec> parse_species_list(const nlohmann::json* list, const Ma
     if (!valid_species_name(species[i].name)) continue;
     for (std::size_t j = 0; j < i; ++j) {
       if (species[j].name == species[i].name) {
-        errors.push_back({child_pointer(child_pointer(pointer, i), "name"),
-                          "must be unique: \"" + species[i].name + "\" is also the name of " +
-                              child_pointer(pointer, j)});
+        errors.push_back(
+            {child_pointer(child_pointer(pointer, i), "name"),
+             "must be unique: \"" + species[i].name + "\" is also the name of " + child_pointer(pointer, j)});
         break;
       }
     }

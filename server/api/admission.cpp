@@ -25,8 +25,8 @@ Response refusal(const std::string& detail, const FieldErrors& errors, const Job
 }  // namespace
 
 nlohmann::json estimate_json(const JobCostEstimate& e) {
-  return {{"moving_grains", e.moving_grains}, {"fixed_spheres", e.fixed_spheres},
-          {"time_step_s", e.time_step_s},     {"steps", e.steps},
+  return {{"moving_grains", e.moving_grains},   {"fixed_spheres", e.fixed_spheres},
+          {"time_step_s", e.time_step_s},       {"steps", e.steps},
           {"particle_steps", e.particle_steps}, {"memory_bytes", e.memory_bytes},
           {"cpu_hours", e.cpu_hours()}};
 }
@@ -61,9 +61,8 @@ std::optional<Response> refuse_over_key_limit(const JobCostEstimate& e, double k
   if (total_hours <= l.max_key_cpu_hours) return std::nullopt;
   return refusal("this API key's queued and running jobs are at its limit",
                  {{e.cpu_pointer, "the key's queued and running jobs would take about " + g3(total_hours) +
-                                      " CPU-hours with this one (" + g3(e.cpu_hours()) +
-                                      "); this server allows " + g3(l.max_key_cpu_hours) +
-                                      " per key: wait for some to finish, or cancel some"}},
+                                      " CPU-hours with this one (" + g3(e.cpu_hours()) + "); this server allows " +
+                                      g3(l.max_key_cpu_hours) + " per key: wait for some to finish, or cancel some"}},
                  e, l);
 }
 

@@ -14,9 +14,9 @@
 namespace scree::server {
 
 struct AdmissionLimits {
-  double max_grains = 5e6;                   // moving grains of one job
+  double max_grains = 5e6;                    // moving grains of one job
   double max_memory_bytes = 4.0 * (1 << 30);  // B of one job (options: half the machine's memory)
-  double max_job_cpu_hours = 48.0;           // estimated CPU-hours of one job
+  double max_job_cpu_hours = 48.0;            // estimated CPU-hours of one job
   // Estimated CPU-hours of one API key's queued and running jobs together, this one included
   // (the jobs without an owner count as one key).
   double max_key_cpu_hours = 336.0;

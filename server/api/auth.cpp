@@ -36,9 +36,12 @@ ApiKeys ApiKeys::parse(const std::string& text, FieldErrors& errors) {
       continue;
     }
     ApiKey key{digest, Role::read, name.empty() ? "key" + std::to_string(number) : name};
-    if (role == "read") key.role = Role::read;
-    else if (role == "submit") key.role = Role::submit;
-    else if (role == "admin") key.role = Role::admin;
+    if (role == "read")
+      key.role = Role::read;
+    else if (role == "submit")
+      key.role = Role::submit;
+    else if (role == "admin")
+      key.role = Role::admin;
     else {
       errors.push_back({where, "role must be read, submit or admin (got '" + role + "')"});
       continue;

@@ -1,8 +1,8 @@
 // POST /v1/calibrations, GET /v1/calibrations, GET /v1/calibrations/{id}, its report (JSON,
 // Markdown and the Markdown's SVG figures), its jobs, POST /v1/calibrations/{id}:cancel and
 // DELETE /v1/calibrations/{id}.
-#include "api/calibration_json.hpp"
 #include "api/admission.hpp"
+#include "api/calibration_json.hpp"
 #include "api/helpers.hpp"
 #include "api/job_json.hpp"
 #include "api/ownership.hpp"
@@ -39,7 +39,8 @@ Response submit(const Request& req, ApiContext& ctx) {
   // Its simulations are jobs of the base spec's size (with changed parameters): each must be
   // within the per-job limits.
   if (const ParseResult base = parse_job_spec(parsed.normalised->at("base")); base.spec)
-    if (auto refused = refuse_over_job_limits(estimate_job_cost(*base.spec, ctx.admission.model), ctx.admission, "/base"))
+    if (auto refused =
+            refuse_over_job_limits(estimate_job_cost(*base.spec, ctx.admission.model), ctx.admission, "/base"))
       return std::move(*refused);
   NewCalibration c;
   c.name = parsed.normalised->at("name").get<std::string>();
@@ -62,7 +63,8 @@ Response submit(const Request& req, ApiContext& ctx) {
                               {{"", "body differs from the first request with this Idempotency-Key"}});
   if (outcome.status == InsertStatus::created && ctx.calibrations) ctx.calibrations->notify();
   Response r = json_response(202, calibration_json(*row, true));
-  r.with_header("Location", "/v1/calibrations/" + std::to_string(outcome.id)).with_header("ETag", calibration_etag(*row));
+  r.with_header("Location", "/v1/calibrations/" + std::to_string(outcome.id))
+      .with_header("ETag", calibration_etag(*row));
   if (outcome.status == InsertStatus::replayed) r.with_header("Idempotent-Replayed", "true");
   return r;
 }
@@ -109,7 +111,8 @@ std::variant<CalibrationReportTexts, Response> report_texts(const Request& req, 
   const auto texts = id ? ctx.store.read([&](Db& db) { return find_calibration_report(db, *id); }) : std::nullopt;
   if (!texts) return not_found(req.params.at("id"));
   if (!texts->report)
-    return problem(409, "Conflict", "calibration " + std::to_string(*id) + " is " + texts->status + "; it has no report");
+    return problem(409, "Conflict",
+                   "calibration " + std::to_string(*id) + " is " + texts->status + "; it has no report");
   return *texts;
 }
 
@@ -133,7 +136,8 @@ Response report_markdown(const Request& req, ApiContext& ctx) {
 Response report_figure(const Request& req, ApiContext& ctx, const std::string& file) {
   auto texts = report_texts(req, ctx);
   if (auto* r = std::get_if<Response>(&texts)) return std::move(*r);
-  const auto files = nlohmann::json::parse(std::get<CalibrationReportTexts>(texts).report_files.value_or("{}"), nullptr, false);
+  const auto files =
+      nlohmann::json::parse(std::get<CalibrationReportTexts>(texts).report_files.value_or("{}"), nullptr, false);
   if (!files.is_object() || !files.contains(file) || !files[file].is_string())
     return problem(404, "Not Found", "the report has no figure " + file);
   Response r;
@@ -172,7 +176,8 @@ Response cancel(const Request& req, ApiContext& ctx) {
   const CalibrationCancelResult res = ctx.store.write([&](Db& db) {
     const auto owner = find_owner(db, kCalibrations.table, *id);
     if (!owner) return CalibrationCancelResult{};
-    if ((forbidden = forbid_foreign(req, *owner, "calibration " + std::to_string(*id)))) return CalibrationCancelResult{};
+    if ((forbidden = forbid_foreign(req, *owner, "calibration " + std::to_string(*id))))
+      return CalibrationCancelResult{};
     CalibrationCancelResult r = request_calibration_cancel(db, *id, now_rfc3339());
     for (std::int64_t job : r.jobs_to_cancel) request_cancel(db, kJobs, job, now_rfc3339());
     row = find_calibration(db, *id);
@@ -202,7 +207,8 @@ void add_calibration_routes(Router& router, ApiContext& ctx) {
   router.add("GET", "/v1/calibrations", Access::read, [&ctx](const Request& r) { return list(r, ctx); });
   router.add("GET", "/v1/calibrations/{id}", Access::read, [&ctx](const Request& r) { return get_one(r, ctx); });
   router.add("DELETE", "/v1/calibrations/{id}", Access::submit, [&ctx](const Request& r) { return cancel(r, ctx); });
-  router.add("POST", "/v1/calibrations/{id}:cancel", Access::submit, [&ctx](const Request& r) { return cancel(r, ctx); });
+  router.add("POST", "/v1/calibrations/{id}:cancel", Access::submit,
+             [&ctx](const Request& r) { return cancel(r, ctx); });
   router.add("GET", "/v1/calibrations/{id}/report", Access::read, [&ctx](const Request& r) { return report(r, ctx); });
   router.add("GET", "/v1/calibrations/{id}/report.md", Access::read,
              [&ctx](const Request& r) { return report_markdown(r, ctx); });

@@ -48,8 +48,8 @@ nlohmann::json deposit_gaps(const nlohmann::json& sim_deposit, const nlohmann::j
     const std::vector<double> sim_y = numbers(sim_cum[name]);
     if (sim_y.size() != sim_x.size() || sim_y.empty()) continue;
     const CurveGap g = curve_gap(sim_x, sim_y, exp_x, numbers(measured));
-    curves[name] = {{"rmse_percent", g.rmse_percent}, {"l1_m", g.l1_m}, {"wasserstein1_m", g.l1_m},
-                    {"points", exp_x.size()}};
+    curves[name] = {
+        {"rmse_percent", g.rmse_percent}, {"l1_m", g.l1_m}, {"wasserstein1_m", g.l1_m}, {"points", exp_x.size()}};
   }
   return curves;
 }
@@ -60,7 +60,8 @@ nlohmann::json compare_result(const nlohmann::json& result, const nlohmann::json
   const nlohmann::json sim_deposit = result.value("deposit", nlohmann::json::object());
   nlohmann::json doc;
   doc["curves"] = deposit_gaps(sim_deposit, experiment.at("deposit"));
-  const auto front = result.contains("runout") ? result["runout"].value("front_x_m", nlohmann::json()) : nlohmann::json();
+  const auto front =
+      result.contains("runout") ? result["runout"].value("front_x_m", nlohmann::json()) : nlohmann::json();
   const double measured_m = experiment.at("runout_m").get<double>();
   nlohmann::json runout = {{"measured_m", measured_m}, {"simulated_front_x_m", front}};
   if (front.is_number()) {

@@ -23,8 +23,10 @@ bool finite_number(const nlohmann::json& v) { return v.is_number() && std::isfin
 
 void check_string(const nlohmann::json& doc, const char* key, FieldErrors& errors) {
   const std::string p = std::string("/") + key;
-  if (!doc.contains(key)) errors.push_back({p, "is required"});
-  else if (!doc[key].is_string() || doc[key].get<std::string>().empty()) errors.push_back({p, "must be a non-empty string"});
+  if (!doc.contains(key))
+    errors.push_back({p, "is required"});
+  else if (!doc[key].is_string() || doc[key].get<std::string>().empty())
+    errors.push_back({p, "must be a non-empty string"});
 }
 
 void check_deposit(const nlohmann::json& d, const std::string& at, const std::set<std::string>& species,
@@ -45,7 +47,8 @@ void check_deposit(const nlohmann::json& d, const std::string& at, const std::se
     for (std::size_t i = 0; i < n; ++i) {
       const auto& v = d["x_m"][i];
       const std::string p = at + "/x_m/" + std::to_string(i);
-      if (!finite_number(v)) errors.push_back({p, "must be a number (m)"});
+      if (!finite_number(v))
+        errors.push_back({p, "must be a number (m)"});
       else if (i > 0 && finite_number(d["x_m"][i - 1]) && v.get<double>() <= d["x_m"][i - 1].get<double>())
         errors.push_back({p, "must be greater than the previous bin edge (x_m increases strictly)"});
     }
@@ -71,7 +74,8 @@ void check_deposit(const nlohmann::json& d, const std::string& at, const std::se
       continue;
     }
     if (n && curve.size() != n)
-      errors.push_back({p, "must have one value per x_m (" + std::to_string(n) + "), has " + std::to_string(curve.size())});
+      errors.push_back(
+          {p, "must have one value per x_m (" + std::to_string(n) + "), has " + std::to_string(curve.size())});
     for (std::size_t i = 0; i < curve.size(); ++i) {
       const auto& v = curve[i];
       const std::string pi = p + "/" + std::to_string(i);
@@ -88,13 +92,14 @@ void check_deposit(const nlohmann::json& d, const std::string& at, const std::se
 FieldErrors validate_experiment(const nlohmann::json& doc) {
   FieldErrors errors;
   if (!doc.is_object()) return {{"", "must be a JSON object"}};
-  static const std::set<std::string> kKeys = {"$schema", "name",     "lab",     "date",  "material", "flume",
-                                              "species", "deposit",  "runout_m", "repeats", "notes",  "photos"};
+  static const std::set<std::string> kKeys = {"$schema", "name",    "lab",      "date",    "material", "flume",
+                                              "species", "deposit", "runout_m", "repeats", "notes",    "photos"};
   for (const auto& [k, v] : doc.items())
     if (!kKeys.count(k)) errors.push_back({child_pointer("", k), "is not an experiment field"});
   check_string(doc, "name", errors);
   check_string(doc, "lab", errors);
-  if (!doc.contains("date")) errors.push_back({"/date", "is required"});
+  if (!doc.contains("date"))
+    errors.push_back({"/date", "is required"});
   else if (!doc["date"].is_string() || !is_date(doc["date"].get<std::string>()))
     errors.push_back({"/date", "must be a date YYYY-MM-DD"});
   if (!doc.contains("flume")) errors.push_back({"/flume", "is required"});
@@ -104,26 +109,33 @@ FieldErrors validate_experiment(const nlohmann::json& doc) {
   for (const char* k : {"flume", "species", "material"})
     if (doc.contains(k)) job[k] = doc[k];
   for (const FieldError& e : parse_job_spec(job).errors)
-    if (e.pointer.rfind("/flume", 0) == 0 || e.pointer.rfind("/species", 0) == 0 || e.pointer.rfind("/material", 0) == 0)
+    if (e.pointer.rfind("/flume", 0) == 0 || e.pointer.rfind("/species", 0) == 0 ||
+        e.pointer.rfind("/material", 0) == 0)
       errors.push_back(e);
   std::set<std::string> species;
   if (doc.contains("species") && doc["species"].is_array())
     for (const auto& s : doc["species"])
       if (s.is_object() && s.contains("name") && s["name"].is_string()) species.insert(s["name"].get<std::string>());
 
-  if (!doc.contains("deposit")) errors.push_back({"/deposit", "is required"});
-  else check_deposit(doc["deposit"], "/deposit", species, errors);
-  if (!doc.contains("runout_m")) errors.push_back({"/runout_m", "is required"});
-  else if (!finite_number(doc["runout_m"])) errors.push_back({"/runout_m", "must be a number (m)"});
+  if (!doc.contains("deposit"))
+    errors.push_back({"/deposit", "is required"});
+  else
+    check_deposit(doc["deposit"], "/deposit", species, errors);
+  if (!doc.contains("runout_m"))
+    errors.push_back({"/runout_m", "is required"});
+  else if (!finite_number(doc["runout_m"]))
+    errors.push_back({"/runout_m", "must be a number (m)"});
   if (doc.contains("repeats")) {
-    if (!doc["repeats"].is_array()) errors.push_back({"/repeats", "must be an array of deposit objects"});
+    if (!doc["repeats"].is_array())
+      errors.push_back({"/repeats", "must be an array of deposit objects"});
     else
       for (std::size_t i = 0; i < doc["repeats"].size(); ++i)
         check_deposit(doc["repeats"][i], "/repeats/" + std::to_string(i), species, errors);
   }
   if (doc.contains("notes") && !doc["notes"].is_string()) errors.push_back({"/notes", "must be a string"});
   if (doc.contains("photos")) {
-    if (!doc["photos"].is_array()) errors.push_back({"/photos", "must be an array of strings"});
+    if (!doc["photos"].is_array())
+      errors.push_back({"/photos", "must be an array of strings"});
     else
       for (std::size_t i = 0; i < doc["photos"].size(); ++i)
         if (!doc["photos"][i].is_string()) errors.push_back({"/photos/" + std::to_string(i), "must be a string"});

@@ -36,8 +36,13 @@ Response create(const Request& req, ApiContext& ctx) {
   const auto& doc = std::get<nlohmann::json>(body);
   const FieldErrors errors = validate_experiment(doc);
   if (!errors.empty()) return validation_problem("the experiment document is invalid", errors);
-  ExperimentRow row{0,           doc["name"].get<std::string>(), doc["lab"].get<std::string>(),
-                    doc["date"].get<std::string>(), doc["runout_m"].get<double>(), doc.dump(), now_rfc3339(),
+  ExperimentRow row{0,
+                    doc["name"].get<std::string>(),
+                    doc["lab"].get<std::string>(),
+                    doc["date"].get<std::string>(),
+                    doc["runout_m"].get<double>(),
+                    doc.dump(),
+                    now_rfc3339(),
                     owner_of(req)};
   row.id = ctx.store.write([&](Db& db) { return insert_experiment(db, row); });
   Response r = json_response(201, experiment_json(row, true));
@@ -86,8 +91,10 @@ Response compare(const Request& req, ApiContext& ctx) {
   if (!in.job) return problem(404, "Not Found", "no job " + std::to_string(*job_id));
   if (!in.experiment) return problem(404, "Not Found", "no experiment " + std::to_string(*exp_id));
   if (!in.result)
-    return problem(409, "Conflict", "job " + std::to_string(*job_id) + " is " + in.job->status + "; it has no result yet");
-  nlohmann::json doc = compare_result(nlohmann::json::parse(*in.result), nlohmann::json::parse(in.experiment->document));
+    return problem(409, "Conflict",
+                   "job " + std::to_string(*job_id) + " is " + in.job->status + "; it has no result yet");
+  nlohmann::json doc =
+      compare_result(nlohmann::json::parse(*in.result), nlohmann::json::parse(in.experiment->document));
   doc["job_id"] = *job_id;
   doc["experiment_id"] = *exp_id;
   const std::string now = now_rfc3339();

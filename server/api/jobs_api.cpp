@@ -46,8 +46,8 @@ Response submit(const Request& req, ApiContext& ctx) {
   std::optional<Response> refused;
   const InsertOutcome outcome = ctx.store.write([&](Db& db) {
     const auto earlier = key ? find_idempotent(db, kJobs, *key, job.spec_sha256, job.owner) : std::nullopt;
-    if (!earlier && (refused = refuse_over_key_limit(estimate, owner_cpu_s_in_flight(db, job.owner.key_sha256),
-                                                     ctx.admission)))
+    if (!earlier &&
+        (refused = refuse_over_key_limit(estimate, owner_cpu_s_in_flight(db, job.owner.key_sha256), ctx.admission)))
       return InsertOutcome{};
     const InsertOutcome o = earlier ? *earlier : insert_job(db, job, now_rfc3339());
     if (o.status == InsertStatus::created || o.status == InsertStatus::replayed) row = find_job(db, o.id);
@@ -56,9 +56,9 @@ Response submit(const Request& req, ApiContext& ctx) {
   if (refused) return std::move(*refused);
   if (outcome.status == InsertStatus::other_owner) return foreign_idempotency_key();
   if (outcome.status == InsertStatus::key_conflict)
-    return validation_problem("this Idempotency-Key was used for another job spec (job " +
-                                  std::to_string(outcome.id) + ")",
-                              {{"", "body differs from the first request with this Idempotency-Key"}});
+    return validation_problem(
+        "this Idempotency-Key was used for another job spec (job " + std::to_string(outcome.id) + ")",
+        {{"", "body differs from the first request with this Idempotency-Key"}});
   if (outcome.status == InsertStatus::created) ctx.pool.notify();
   Response r = json_response(202, job_json(*row, true));
   r.with_header("Location", "/v1/jobs/" + std::to_string(outcome.id)).with_header("ETag", job_etag(*row));

@@ -76,8 +76,7 @@ std::string Metrics::render(const std::map<std::string, std::int64_t>& jobs_by_s
     for (double b : kBucketsS) {
       const auto it = d.buckets.find(b);
       if (it != d.buckets.end()) cumulative += it->second;
-      o << "scree_job_duration_seconds_bucket{outcome=\"" << outcome << "\",le=\"" << b << "\"} " << cumulative
-        << "\n";
+      o << "scree_job_duration_seconds_bucket{outcome=\"" << outcome << "\",le=\"" << b << "\"} " << cumulative << "\n";
     }
     o << "scree_job_duration_seconds_bucket{outcome=\"" << outcome << "\",le=\"+Inf\"} " << d.count << "\n";
     o << "scree_job_duration_seconds_sum{outcome=\"" << outcome << "\"} " << d.sum_s << "\n";

@@ -38,8 +38,7 @@ Response full(const Request& req, ApiContext& ctx) {
   auto loaded = load_result(req, ctx);
   if (auto* r = std::get_if<Response>(&loaded)) return std::move(*r);
   if (wants_csv(req) && req.header("accept").value_or("").find("json") == std::string::npos)
-    return problem(406, "Not Acceptable",
-                   "the full result is JSON only; /deposit, /series and /stations are also CSV");
+    return problem(406, "Not Acceptable", "the full result is JSON only; /deposit, /series and /stations are also CSV");
   const std::string etag = "\"result-" + req.params.at("id") + "\"";
   if (req.if_none_match(etag)) return not_modified(etag);
   Response r;

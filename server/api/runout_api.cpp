@@ -62,7 +62,8 @@ Response runout(const Request& req, ApiContext& ctx) {
     if (!offset) return problem(400, "Bad Request", "cursor is not one this server gave out");
     f.offset = *offset;
   }
-  return query_answer(req, ctx, [&] { return runout_page(ctx.store.read([&](Db& db) { return query_runout(db, f); }), f); });
+  return query_answer(req, ctx,
+                      [&] { return runout_page(ctx.store.read([&](Db& db) { return query_runout(db, f); }), f); });
 }
 
 }  // namespace

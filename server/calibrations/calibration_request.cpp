@@ -54,7 +54,8 @@ std::optional<calibrate::MeasuredExperiment> experiment_at(const json& body, con
   return e.experiment;
 }
 
-std::optional<JobSpec> spec_at(const json& body, const std::string& key, const std::string& pointer, FieldErrors& errors) {
+std::optional<JobSpec> spec_at(const json& body, const std::string& key, const std::string& pointer,
+                               FieldErrors& errors) {
   const auto it = body.find(key);
   if (it == body.end()) {
     errors.push_back({pointer, "is required (the baseline job spec, schemas/job.schema.json)"});
@@ -66,8 +67,8 @@ std::optional<JobSpec> spec_at(const json& body, const std::string& key, const s
 }
 
 // An integer member in [lo, hi]; `fallback` when absent.
-std::int64_t integer_at(const json& body, const std::string& key, std::int64_t lo, std::int64_t hi, std::int64_t fallback,
-                        FieldErrors& errors) {
+std::int64_t integer_at(const json& body, const std::string& key, std::int64_t lo, std::int64_t hi,
+                        std::int64_t fallback, FieldErrors& errors) {
   const auto it = body.find(key);
   if (it == body.end()) return fallback;
   if (!it->is_number_integer() || it->get<std::int64_t>() < lo || it->get<std::int64_t>() > hi) {
@@ -80,7 +81,8 @@ std::int64_t integer_at(const json& body, const std::string& key, std::int64_t l
 // /name: the given name, else one from the experiment.
 std::string name_at(const json& body, const calibrate::MeasuredExperiment& experiment, std::int64_t experiment_id,
                     FieldErrors& errors) {
-  std::string name = "calibration against " + (experiment.name.empty() ? "experiment " + std::to_string(experiment_id) : experiment.name);
+  std::string name = "calibration against " +
+                     (experiment.name.empty() ? "experiment " + std::to_string(experiment_id) : experiment.name);
   if (const auto it = body.find("name"); it != body.end()) {
     if (!it->is_string() || it->get_ref<const std::string&>().empty() || it->get_ref<const std::string&>().size() > 200)
       errors.push_back({"/name", "must be a string of 1 to 200 characters"});
@@ -112,8 +114,10 @@ void candidates_at(const json& body, std::vector<std::string>& candidates, Field
     const std::string id = c.get<std::string>();
     bool found = false;
     for (const calibrate::Candidate& l : library) found = found || l.id == id;
-    if (!found) errors.push_back({pointer, "unknown candidate '" + id + "' (known: " + ids + ")"});
-    else if (seen.insert(id).second) candidates.push_back(id);
+    if (!found)
+      errors.push_back({pointer, "unknown candidate '" + id + "' (known: " + ids + ")"});
+    else if (seen.insert(id).second)
+      candidates.push_back(id);
   }
 }
 
@@ -148,7 +152,8 @@ void default_noise_at(const json& body, calibrate::DefaultNoise& noise, FieldErr
                      : key == "runout_m"     ? &noise.runout_m
                      : key == "tail_percent" ? &noise.tail_percent
                                              : nullptr;
-    if (!target) errors.push_back({child_pointer("/default_noise", key), "unknown member"});
+    if (!target)
+      errors.push_back({child_pointer("/default_noise", key), "unknown member"});
     else if (!value.is_number() || !(value.get<double>() > 0.0) || !std::isfinite(value.get<double>()))
       errors.push_back({"/default_noise/" + key, "must be a positive number"});
     else
@@ -213,15 +218,25 @@ Parsed parse(const json& body, const ExperimentLookup& lookup) {
     errors.push_back({"", "must be an object {experiment_id, base, ...}"});
     return p;
   }
-  static const std::set<std::string> known = {"name",           "experiment_id",   "base",           "candidates",
-                                              "seeds",          "first_seed",      "validation_seed", "probe_multiples",
-                                              "design_levels",  "existing_levels", "default_noise",  "holdouts"};
+  static const std::set<std::string> known = {"name",
+                                              "experiment_id",
+                                              "base",
+                                              "candidates",
+                                              "seeds",
+                                              "first_seed",
+                                              "validation_seed",
+                                              "probe_multiples",
+                                              "design_levels",
+                                              "existing_levels",
+                                              "default_noise",
+                                              "holdouts"};
   for (const auto& [key, value] : body.items())
     if (!known.contains(key)) errors.push_back({child_pointer("", key), "unknown member"});
 
   CalibrationInputs& in = p.inputs;
   std::int64_t experiment_id = 0;
-  if (auto e = experiment_at(body, "experiment_id", "/experiment_id", lookup, errors, experiment_id)) in.experiment = *e;
+  if (auto e = experiment_at(body, "experiment_id", "/experiment_id", lookup, errors, experiment_id))
+    in.experiment = *e;
   if (auto s = spec_at(body, "base", "/base", errors)) in.base = *s;
   p.experiment_name = in.experiment.name;
   const std::string name = name_at(body, in.experiment, experiment_id, errors);

@@ -3,10 +3,10 @@
 #include <chrono>
 #include <optional>
 
-#include "calibrations/calibration_request.hpp"
-#include "calibrations/job_batch.hpp"
 #include "calibrate/report_json.hpp"
 #include "calibrate/report_markdown.hpp"
+#include "calibrations/calibration_request.hpp"
+#include "calibrations/job_batch.hpp"
 #include "store/experiment_store.hpp"
 #include "util/time.hpp"
 
@@ -35,7 +35,9 @@ CalibrationRunner::CalibrationRunner(Store& store, WorkerPool& pool, Log& log, C
 
 CalibrationRunner::~CalibrationRunner() { stop(); }
 
-void CalibrationRunner::start() { thread_ = std::thread([this] { loop(); }); }
+void CalibrationRunner::start() {
+  thread_ = std::thread([this] { loop(); });
+}
 
 void CalibrationRunner::stop() {
   {
@@ -96,15 +98,16 @@ void CalibrationRunner::run_one(const ClaimedCalibration& c) {
     const nlohmann::json request = nlohmann::json::parse(c.request);
     CalibrationInputs in = calibration_inputs(request, lookup);
     batch.emplace(store_, pool_,
-                  JobBatchOptions{c.id, request.value("name", label), "calibration-" + std::to_string(c.id), options_.poll_s,
-                                  c.owner},
+                  JobBatchOptions{c.id, request.value("name", label), "calibration-" + std::to_string(c.id),
+                                  options_.poll_s, c.owner},
                   [this](double s) { return wait(s); });
-    in.options.command = "POST /v1/calibrations with the request of " + label + " (GET /v1/calibrations/" +
-                         std::to_string(c.id) + ")";
+    in.options.command =
+        "POST /v1/calibrations with the request of " + label + " (GET /v1/calibrations/" + std::to_string(c.id) + ")";
     JobBatchSimulator& jobs = *batch;
     in.options.on_stage = [&jobs](const std::string& stage) { jobs.stage(stage); };
     const calibrate::BatchSimulator sim = [&jobs](const std::vector<JobSpec>& specs) { return jobs.run(specs); };
-    const calibrate::CalibrationReport report = calibrate::run_calibration(in.experiment, in.base, sim, in.options, in.holdouts);
+    const calibrate::CalibrationReport report =
+        calibrate::run_calibration(in.experiment, in.base, sim, in.options, in.holdouts);
     jobs.stage("report");
     const nlohmann::json doc = calibrate::to_json(report);
     const calibrate::MarkdownReport md = calibrate::render_markdown(report, "report");

@@ -33,10 +33,10 @@ class CalibrationStopped : public std::runtime_error {
 
 struct JobBatchOptions {
   std::int64_t calibration_id = 0;
-  std::string job_name;   // name of the jobs it queues
-  std::string job_tag;    // tag added to them, e.g. "calibration-3"
-  double poll_s = 0.25;   // between checks of the jobs' states (s)
-  Owner owner;            // of the calibration: its jobs are the same lab's work
+  std::string job_name;  // name of the jobs it queues
+  std::string job_tag;   // tag added to them, e.g. "calibration-3"
+  double poll_s = 0.25;  // between checks of the jobs' states (s)
+  Owner owner;           // of the calibration: its jobs are the same lab's work
 };
 
 class JobBatchSimulator {

@@ -1,11 +1,11 @@
 #include "http/http_server.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <boost/asio/post.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
-#include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <optional>
 #include <vector>
@@ -99,8 +99,9 @@ class Session : public std::enable_shared_from_this<Session> {
     net::post(state_->write_pool, [self = shared_from_this(), r = std::move(r), version, keep_alive]() mutable {
       Response response = self->handle(r);
       --self->state_->pending_writes;
-      net::post(self->stream_.get_executor(),
-                [self, response = std::move(response), version, keep_alive] { self->send(response, version, keep_alive, false); });
+      net::post(self->stream_.get_executor(), [self, response = std::move(response), version, keep_alive] {
+        self->send(response, version, keep_alive, false);
+      });
     });
   }
 

@@ -24,8 +24,8 @@ namespace scree::server {
 struct HttpLimits {
   std::size_t max_body_bytes = 1 << 20;
   std::size_t max_header_bytes = 16 << 10;
-  double idle_timeout_s = 30.0;  // s a connection may take to send a request
-  int write_threads = 2;         // threads that run write requests
+  double idle_timeout_s = 30.0;          // s a connection may take to send a request
+  int write_threads = 2;                 // threads that run write requests
   std::size_t max_pending_writes = 256;  // write requests queued or running; more get 503
 };
 

@@ -18,13 +18,13 @@ struct Caller {
 };
 
 struct Request {
-  std::string method;                                    // "GET", "POST", ...
-  std::string path;                                      // percent-decoded, without the query
-  std::multimap<std::string, std::string> query;         // decoded query parameters
-  std::map<std::string, std::string> headers;            // names lower-cased
+  std::string method;                             // "GET", "POST", ...
+  std::string path;                               // percent-decoded, without the query
+  std::multimap<std::string, std::string> query;  // decoded query parameters
+  std::map<std::string, std::string> headers;     // names lower-cased
   std::string body;
-  std::map<std::string, std::string> params;             // path parameters, filled by the router
-  std::string route;                                     // the matched route pattern (for metrics)
+  std::map<std::string, std::string> params;  // path parameters, filled by the router
+  std::string route;                          // the matched route pattern (for metrics)
   std::optional<Caller> caller;  // filled by dispatch when a valid key came; none when the server runs open
 
   // The header's value, or nullopt; `name` must be lower-case.

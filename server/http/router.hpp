@@ -23,9 +23,9 @@ struct Route {
 };
 
 struct Match {
-  const Route* route = nullptr;                 // null: no route for this method
+  const Route* route = nullptr;  // null: no route for this method
   std::map<std::string, std::string> params;
-  std::vector<std::string> allowed_methods;     // for 405, when the path matched other methods
+  std::vector<std::string> allowed_methods;  // for 405, when the path matched other methods
 };
 
 class Router {

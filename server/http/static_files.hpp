@@ -14,8 +14,8 @@ std::string content_type_for(std::string_view file_name);
 
 struct StaticFile {
   std::string content_type;
-  std::string etag;           // quoted, from the content's hash
-  std::string_view bytes;     // outlives the route (embedded in the binary)
+  std::string etag;        // quoted, from the content's hash
+  std::string_view bytes;  // outlives the route (embedded in the binary)
 };
 
 StaticFile make_static_file(std::string_view file_name, std::string_view bytes);

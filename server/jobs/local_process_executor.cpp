@@ -110,8 +110,8 @@ std::vector<std::string> child_environment() {
 }
 
 struct Finished {
-  int status = 0;            // from waitpid
-  std::string stderr_text;   // its tail
+  int status = 0;           // from waitpid
+  std::string stderr_text;  // its tail
   bool over_wall_limit = false;
 };
 
@@ -126,7 +126,9 @@ Finished follow_child(pid_t pid, Pipe& out, Pipe& err, const ExecutionRequest& r
   bool out_open = true, err_open = true, term_sent = false, kill_sent = false;
   const Clock::time_point started = Clock::now();
   Clock::time_point term_at{};
-  const auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
   char buf[4096];
   while (out_open || err_open) {
     if (!term_sent && request.limits.wall_s > 0 && seconds_since(started) > request.limits.wall_s)
@@ -227,8 +229,8 @@ ExecutionOutcome LocalProcessExecutor::run_once(const ExecutionRequest& request,
                                                 const StopSignal& stop, const std::filesystem::path& checkpoint,
                                                 bool resume, bool& checkpoint_refused) {
   checkpoint_refused = false;
-  const std::filesystem::path dir = work_dir_ / ("job-" + std::to_string(request.job_id) + "-" +
-                                                 std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      work_dir_ / ("job-" + std::to_string(request.job_id) + "-" + std::to_string(::getpid()));
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
   std::filesystem::create_directories(dir, ec);
@@ -243,12 +245,12 @@ ExecutionOutcome LocalProcessExecutor::run_once(const ExecutionRequest& request,
 
   // Everything the child needs is prepared before fork: it may only make async-signal-safe calls.
   const std::string threads = std::to_string(request.threads);
-  std::vector<std::string> args = {sim_path_, "run", spec_path, "--out", out_path, "--threads", threads,
-                                   "--json-progress"};
+  std::vector<std::string> args = {sim_path_, "run",       spec_path, "--out",
+                                   out_path,  "--threads", threads,   "--json-progress"};
   if (!checkpoint.empty()) {
-    args.insert(args.end(), {"--checkpoint", checkpoint.string(), "--checkpoint-every-s",
-                             std::to_string(checkpoints_.every_s), "--checkpoint-every-min",
-                             std::to_string(checkpoints_.every_min)});
+    args.insert(args.end(),
+                {"--checkpoint", checkpoint.string(), "--checkpoint-every-s", std::to_string(checkpoints_.every_s),
+                 "--checkpoint-every-min", std::to_string(checkpoints_.every_min)});
     if (resume) args.insert(args.end(), {"--resume", checkpoint.string()});
   }
   std::vector<std::string> env = child_environment();
@@ -281,7 +283,8 @@ ExecutionOutcome LocalProcessExecutor::run_once(const ExecutionRequest& request,
   if (f.over_wall_limit) return failure(wall_limit_message(request.limits));
   if (const auto memory = memory_limit_message(request.limits, f.status, tail)) return failure(*memory);
   if (WIFSIGNALED(f.status))
-    return failure("scree-sim died of signal " + std::to_string(WTERMSIG(f.status)) + (tail.empty() ? "" : ": " + tail));
+    return failure("scree-sim died of signal " + std::to_string(WTERMSIG(f.status)) +
+                   (tail.empty() ? "" : ": " + tail));
   const int code = WIFEXITED(f.status) ? WEXITSTATUS(f.status) : 1;
   if (code == 127) return failure("cannot execute " + sim_path_ + (tail.empty() ? "" : ": " + tail));
   if (code == 2 && resume && tail.find("cannot resume") != std::string::npos) {

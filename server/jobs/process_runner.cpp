@@ -94,7 +94,8 @@ CommandResult run_command(const std::vector<std::string>& argv, double timeout_s
   err_w.reset();
 
   using Clock = std::chrono::steady_clock;
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   UniqueFd* fds[2] = {&out_r, &err_r};
   std::string* sinks[2] = {&r.out, &r.err};
   char buf[4096];
@@ -125,8 +126,10 @@ CommandResult run_command(const std::vector<std::string>& argv, double timeout_s
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-  else if (WIFSIGNALED(status)) r.exit_code = 128 + WTERMSIG(status);
+  if (WIFEXITED(status))
+    r.exit_code = WEXITSTATUS(status);
+  else if (WIFSIGNALED(status))
+    r.exit_code = 128 + WTERMSIG(status);
   if (!r.timed_out && r.exit_code == 127 && r.out.empty() && r.err.empty()) r.error = "cannot execute " + exe;
   return r;
 }

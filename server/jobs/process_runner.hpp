@@ -8,11 +8,11 @@
 namespace scree::server {
 
 struct CommandResult {
-  bool started = false;   // false: fork/exec failed (error says why)
+  bool started = false;  // false: fork/exec failed (error says why)
   bool timed_out = false;
-  int exit_code = -1;     // the exit status, or 128 + signal; -1 when it never ran
-  std::string out, err;   // what it wrote on stdout and stderr
-  std::string error;      // set when it did not run or did not finish
+  int exit_code = -1;    // the exit status, or 128 + signal; -1 when it never ran
+  std::string out, err;  // what it wrote on stdout and stderr
+  std::string error;     // set when it did not run or did not finish
 
   bool ok() const { return started && !timed_out && exit_code == 0; }
   // One line for error messages: "sbatch: exit code 1: <stderr>" and the like.

@@ -17,14 +17,17 @@ std::string run_part(const std::string& sim_path, int threads, SlurmCheckpointEv
          "checkpoint=\"$dir/checkpoint.ckpt\"\n"
          "extra=()\n"
          "if [ \"$checkpointed\" = 1 ]; then\n"
-         "  extra=(--checkpoint \"$checkpoint\" --checkpoint-every-s " + number_text(every.simulated_s, 9) +
-         " --checkpoint-every-min " + number_text(every.wall_min, 9) + ")\n"
+         "  extra=(--checkpoint \"$checkpoint\" --checkpoint-every-s " +
+         number_text(every.simulated_s, 9) + " --checkpoint-every-min " + number_text(every.wall_min, 9) +
+         ")\n"
          "else\n"
          "  rm -f \"$checkpoint\"\n"
          "fi\n"
          "run_sim() {\n"
-         "  " + shell_quote(sim_path) + " run \"$dir/spec.json\" --out \"$dir/result.json\" --threads " +
-         std::to_string(threads) + " --json-progress \"${extra[@]}\" \"$@\" >\"$dir/progress.jsonl\" 2>\"$dir/stderr.txt\"\n"
+         "  " +
+         shell_quote(sim_path) + " run \"$dir/spec.json\" --out \"$dir/result.json\" --threads " +
+         std::to_string(threads) +
+         " --json-progress \"${extra[@]}\" \"$@\" >\"$dir/progress.jsonl\" 2>\"$dir/stderr.txt\"\n"
          "}\n"
          "if [ \"$checkpointed\" = 1 ] && [ -s \"$checkpoint\" ]; then\n"
          "  echo \"scree: resuming from $checkpoint (Slurm restart count ${SLURM_RESTART_COUNT:-0})\"\n"
@@ -49,8 +52,10 @@ std::string run_part(const std::string& sim_path, int threads, SlurmCheckpointEv
 std::string shell_quote(const std::string& text) {
   std::string out = "'";
   for (const char c : text) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -64,8 +69,11 @@ std::string single_job_script(const std::string& sim_path, const std::filesystem
   const bool on = checkpointed && every.simulated_s > 0.0;
   return "#!/bin/bash\n"
          "# Written by scree-server: runs scree-sim on one job spec (exit code 0 ok, 2 invalid spec, 1 failed).\n"
-         "dir=" + shell_quote(job_dir.string()) + "\n"
-         "checkpointed=" + (on ? "1" : "0") + "\n" + run_part(sim_path, threads, every);
+         "dir=" +
+         shell_quote(job_dir.string()) +
+         "\n"
+         "checkpointed=" +
+         (on ? "1" : "0") + "\n" + run_part(sim_path, threads, every);
 }
 
 std::string array_job_script(const std::string& sim_path, const std::filesystem::path& work_dir,
@@ -79,12 +87,17 @@ std::string array_job_script(const std::string& sim_path, const std::filesystem:
   }
   return "#!/bin/bash\n"
          "# Written by scree-server: task i of this array runs scree-sim on the spec of job_ids[i].\n"
-         "job_ids=(" + ids + ")\n"
-         "checkpointed_jobs=(" + flags + ")\n"
+         "job_ids=(" +
+         ids +
+         ")\n"
+         "checkpointed_jobs=(" +
+         flags +
+         ")\n"
          "id=\"${job_ids[${SLURM_ARRAY_TASK_ID:?not an array task}]}\"\n"
          "[ -n \"$id\" ] || { echo \"no job for array task $SLURM_ARRAY_TASK_ID\" >&2; exit 1; }\n"
          "checkpointed=\"${checkpointed_jobs[$SLURM_ARRAY_TASK_ID]}\"\n"
-         "dir=" + shell_quote(work_dir.string()) + "/job-\"$id\"\n" + run_part(sim_path, threads, every);
+         "dir=" +
+         shell_quote(work_dir.string()) + "/job-\"$id\"\n" + run_part(sim_path, threads, every);
 }
 
 }  // namespace scree::server

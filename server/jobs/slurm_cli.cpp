@@ -93,14 +93,15 @@ SlurmQuery SlurmCli::query(const std::string& job_id) const {
   const CommandResult r = run_command({program("scontrol"), "show", "job", "-o", job_id}, options_.command_timeout_s);
   if (r.ok()) {
     if (auto info = parse_scontrol_job(r.out)) return {SlurmQueryStatus::found, *info, ""};
-    return {SlurmQueryStatus::error, {}, "scontrol show job " + job_id + ": no JobState in '" + first_line(r.out) + "'"};
+    return {
+        SlurmQueryStatus::error, {}, "scontrol show job " + job_id + ": no JobState in '" + first_line(r.out) + "'"};
   }
   const bool unknown = r.started && !r.timed_out && r.err.find("Invalid job id") != std::string::npos;
   if (!unknown) return {SlurmQueryStatus::error, {}, r.describe("scontrol show job " + job_id)};
   // slurmctld forgets finished jobs after MinJobAge; accounting (if the cluster has it) does not.
-  const CommandResult a = run_command(
-      {program("sacct"), "-n", "-P", "-X", "-j", job_id, "-o", "State,Reason,ExitCode,NodeList"},
-      options_.command_timeout_s);
+  const CommandResult a =
+      run_command({program("sacct"), "-n", "-P", "-X", "-j", job_id, "-o", "State,Reason,ExitCode,NodeList"},
+                  options_.command_timeout_s);
   if (a.ok())
     if (auto info = parse_sacct_job(a.out)) return {SlurmQueryStatus::found, *info, ""};
   return {SlurmQueryStatus::unknown_job, {}, "Slurm does not know job " + job_id};
@@ -108,8 +109,7 @@ SlurmQuery SlurmCli::query(const std::string& job_id) const {
 
 std::optional<std::vector<std::string>> SlurmCli::active_jobs(const std::string& name,
                                                               const std::string& work_dir) const {
-  const CommandResult r =
-      run_command({program("squeue"), "-h", "-n", name, "-o", "%i|%Z"}, options_.command_timeout_s);
+  const CommandResult r = run_command({program("squeue"), "-h", "-n", name, "-o", "%i|%Z"}, options_.command_timeout_s);
   if (!r.ok()) return std::nullopt;
   std::vector<std::string> ids;
   std::istringstream lines(r.out);

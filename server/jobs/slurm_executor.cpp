@@ -106,8 +106,8 @@ std::string SlurmExecutor::prepare_dir(const ExecutionRequest& request) const {
   if (ec) return "cannot create " + dir.string() + ": " + ec.message();
   if (!write_text(dir / "spec.json", request.spec_json)) return "cannot write " + (dir / "spec.json").string();
   const fs::path script = dir / "job.sh";
-  if (!write_text(script, single_job_script(options_.sim_path, dir, request.threads, spec_checkpoints(request.spec_json),
-                                            options_.checkpoints)))
+  if (!write_text(script, single_job_script(options_.sim_path, dir, request.threads,
+                                            spec_checkpoints(request.spec_json), options_.checkpoints)))
     return "cannot write " + script.string();
   fs::permissions(script, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read, ec);
   return "";
@@ -149,15 +149,13 @@ ExecutionOutcome SlurmExecutor::submit_and_follow(const ExecutionRequest& reques
     if (request.on_external_id) request.on_external_id(active->front());
     return follow(request, active->front(), on_progress, stop, lost);
   }
-  if (const std::string error = prepare_dir(request); !error.empty())
-    return {ExecutionStatus::failed, "", error};
+  if (const std::string error = prepare_dir(request); !error.empty()) return {ExecutionStatus::failed, "", error};
   std::vector<std::string> args = common_sbatch_args(request.threads);
   args.push_back("--job-name=" + name);
   args.push_back("--output=" + (dir / "slurm.out").string());
   args.push_back("--chdir=" + dir.string());
   const SlurmSubmit submitted = cli_.submit(args, (dir / "job.sh").string());
-  if (submitted.job_id.empty())
-    return {ExecutionStatus::failed, "", "cannot submit to Slurm: " + submitted.error};
+  if (submitted.job_id.empty()) return {ExecutionStatus::failed, "", "cannot submit to Slurm: " + submitted.error};
   log_.info(job + " submitted as Slurm job " + submitted.job_id);
   if (request.on_external_id) request.on_external_id(submitted.job_id);
   return follow(request, submitted.job_id, on_progress, stop, lost);
@@ -186,7 +184,7 @@ ArraySubmission SlurmExecutor::submit_array(const std::vector<ExecutionRequest>&
   fs::create_directories(arrays, ec);
   const fs::path script = arrays / ("array-" + std::to_string(ids.front()) + "-" + std::to_string(ids.size()) + ".sh");
   if (ec || !write_text(script, array_job_script(options_.sim_path, options_.work_dir, ids, threads, checkpointed,
-                                                        options_.checkpoints))) {
+                                                 options_.checkpoints))) {
     out.error = "cannot write " + script.string();
     return out;
   }
@@ -238,8 +236,10 @@ ExecutionOutcome SlurmExecutor::follow(const ExecutionRequest& request, const st
     ExecutionOutcome outcome{verdict.status, "", verdict.error};
     if (verdict.status == ExecutionStatus::succeeded) {
       const auto result = read_text(dir / "result.json");
-      if (!result || result->empty()) outcome = {ExecutionStatus::failed, "", "cannot read " + (dir / "result.json").string()};
-      else outcome.result_json = *result;
+      if (!result || result->empty())
+        outcome = {ExecutionStatus::failed, "", "cannot read " + (dir / "result.json").string()};
+      else
+        outcome.result_json = *result;
     }
     // A failed run keeps its directory (stderr.txt, slurm.out) for a look; the others are done.
     if (outcome.status != ExecutionStatus::failed) {
@@ -267,8 +267,8 @@ ExecutionOutcome SlurmExecutor::follow(const ExecutionRequest& request, const st
       next_query = *exit_seen_at;
     }
     if (Clock::now() >= next_query) {
-      next_query = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                      std::chrono::duration<double>(options_.poll_interval_s));
+      next_query = Clock::now() +
+                   std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.poll_interval_s));
       if (exit_seen_at) next_query = std::min(next_query, Clock::now() + std::chrono::milliseconds(500));
       const SlurmQuery q = cli_.query(slurm_job_id);
       if (q.status == SlurmQueryStatus::unknown_job) return finish(std::nullopt);

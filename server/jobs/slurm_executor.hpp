@@ -25,18 +25,18 @@
 namespace scree::server {
 
 struct SlurmExecutorOptions {
-  std::filesystem::path work_dir;  // shared by this server and the compute nodes (same path)
-  std::string sim_path;            // scree-sim as the compute nodes see it
-  std::string partition;           // --partition; empty: the cluster's default
-  std::string account;             // --account; empty: the user's default
-  std::string time_limit;          // --time (e.g. "02:00:00"); empty: the partition's default
-  std::string memory;              // --mem (e.g. "4G"); empty: the partition's default
+  std::filesystem::path work_dir;              // shared by this server and the compute nodes (same path)
+  std::string sim_path;                        // scree-sim as the compute nodes see it
+  std::string partition;                       // --partition; empty: the cluster's default
+  std::string account;                         // --account; empty: the user's default
+  std::string time_limit;                      // --time (e.g. "02:00:00"); empty: the partition's default
+  std::string memory;                          // --mem (e.g. "4G"); empty: the partition's default
   std::vector<std::string> extra_sbatch_args;  // more sbatch options, one word each
   std::string job_name_prefix = "scree";       // Slurm job name: PREFIX-ID
-  double poll_interval_s = 2.0;    // s between scontrol queries of a job
-  double cancel_wait_s = 60.0;     // s to wait for a cancelled job to end before giving up on it
-  SlurmCheckpointEvery checkpoints;  // flume jobs' checkpoints (simulated_s 0: none)
-  int max_resubmits = 3;           // new submissions of a job the cluster lost (preempted, node failure)
+  double poll_interval_s = 2.0;                // s between scontrol queries of a job
+  double cancel_wait_s = 60.0;                 // s to wait for a cancelled job to end before giving up on it
+  SlurmCheckpointEvery checkpoints;            // flume jobs' checkpoints (simulated_s 0: none)
+  int max_resubmits = 3;                       // new submissions of a job the cluster lost (preempted, node failure)
   SlurmCliOptions cli;
 };
 

@@ -6,7 +6,7 @@ namespace scree::server {
 
 namespace {
 
-constexpr std::array<const char*, 10> kFinal = {"COMPLETED", "FAILED",    "CANCELLED", "TIMEOUT",  "NODE_FAIL",
+constexpr std::array<const char*, 10> kFinal = {"COMPLETED",     "FAILED",    "CANCELLED", "TIMEOUT",  "NODE_FAIL",
                                                 "OUT_OF_MEMORY", "PREEMPTED", "BOOT_FAIL", "DEADLINE", "REVOKED"};
 
 std::string with_tail(std::string message, const std::string& tail) {
@@ -53,27 +53,26 @@ SlurmVerdict decide_slurm_outcome(const SlurmRunFacts& f) {
     }
     if (code == 2) return {ExecutionStatus::invalid, f.stderr_tail.empty() ? "invalid job spec" : f.stderr_tail};
     if (code == 126 || code == 127)
-      return {ExecutionStatus::failed,
-              with_tail("cannot execute scree-sim on the node (is it installed at the same path there?)", best_tail(f))};
+      return {
+          ExecutionStatus::failed,
+          with_tail("cannot execute scree-sim on the node (is it installed at the same path there?)", best_tail(f))};
     if (code > 128)
-      return {ExecutionStatus::failed, with_tail("scree-sim died of signal " + std::to_string(code - 128), best_tail(f))};
+      return {ExecutionStatus::failed,
+              with_tail("scree-sim died of signal " + std::to_string(code - 128), best_tail(f))};
     return {ExecutionStatus::failed,
             f.stderr_tail.empty() ? "scree-sim exited with code " + std::to_string(code) : f.stderr_tail};
   }
 
   if (!f.info)
-    return {ExecutionStatus::failed, "Slurm no longer knows job " + f.slurm_job_id +
-                                         " and its batch script left no exit code in " + f.dir};
+    return {ExecutionStatus::failed,
+            "Slurm no longer knows job " + f.slurm_job_id + " and its batch script left no exit code in " + f.dir};
   const std::string summary = slurm_summary(f);
   if (state == "COMPLETED")
-    return {ExecutionStatus::failed,
-            summary + " but its batch script left no exit code in " + f.dir +
-                " (is the working directory shared with the compute nodes?)"};
+    return {ExecutionStatus::failed, summary + " but its batch script left no exit code in " + f.dir +
+                                         " (is the working directory shared with the compute nodes?)"};
   if (state == "CANCELLED") return {ExecutionStatus::cancelled, summary + ": cancelled outside Scree"};
-  if (state == "TIMEOUT")
-    return {ExecutionStatus::failed, summary + ": ran past its time limit (raise --slurm-time)"};
-  if (state == "OUT_OF_MEMORY")
-    return {ExecutionStatus::failed, summary + ": ran out of memory (raise --slurm-mem)"};
+  if (state == "TIMEOUT") return {ExecutionStatus::failed, summary + ": ran past its time limit (raise --slurm-time)"};
+  if (state == "OUT_OF_MEMORY") return {ExecutionStatus::failed, summary + ": ran out of memory (raise --slurm-mem)"};
   if (state == "NODE_FAIL") return {ExecutionStatus::failed, summary + ": its node failed; submit the job again"};
   if (state == "PREEMPTED")
     return {ExecutionStatus::failed, summary + ": preempted by a higher-priority job; submit the job again"};

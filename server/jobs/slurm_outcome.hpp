@@ -32,7 +32,6 @@ bool is_final_slurm_state(const std::string& state);
 // submitting it again may finish it.
 bool is_lost_slurm_state(const std::string& state);
 
-
 struct SlurmRunFacts {
   std::string slurm_job_id;
   std::optional<SlurmJobInfo> info;  // nullopt: Slurm no longer knows the job

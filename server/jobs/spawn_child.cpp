@@ -32,7 +32,8 @@ pid_t spawn_child(const SpawnRequest& request) {
     ::setrlimit(RLIMIT_AS, &limit);
   }
   // A failed nice leaves the run at the server's priority: still a run.
-  if (request.nice_increment > 0) [[maybe_unused]] const int niceness = ::nice(request.nice_increment);
+  if (request.nice_increment > 0) [[maybe_unused]]
+    const int niceness = ::nice(request.nice_increment);
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(127);  // the server died before prctl took effect
   const int devnull = ::open("/dev/null", O_RDONLY);

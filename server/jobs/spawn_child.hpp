@@ -11,11 +11,11 @@
 namespace scree::server {
 
 struct SpawnRequest {
-  const char* path = nullptr;        // executable (already resolved; no PATH lookup)
-  char* const* argv = nullptr;       // null-terminated
-  char* const* envp = nullptr;       // null-terminated; nullptr: the server's environment
+  const char* path = nullptr;   // executable (already resolved; no PATH lookup)
+  char* const* argv = nullptr;  // null-terminated
+  char* const* envp = nullptr;  // null-terminated; nullptr: the server's environment
   int stdout_fd = -1, stderr_fd = -1;
-  bool new_process_group = false;    // setpgid(0, 0), so kill(-pid) reaches its children too
+  bool new_process_group = false;              // setpgid(0, 0), so kill(-pid) reaches its children too
   unsigned long long address_space_bytes = 0;  // RLIMIT_AS of the child; 0: the server's
   int nice_increment = 0;                      // added to the child's nice value
 };

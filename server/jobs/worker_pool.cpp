@@ -30,11 +30,16 @@ JobProgress progress_from(const nlohmann::json& doc) {
 
 const char* status_name(ExecutionStatus s) {
   switch (s) {
-    case ExecutionStatus::succeeded: return "succeeded";
-    case ExecutionStatus::failed: return "failed";
-    case ExecutionStatus::invalid: return "failed";
-    case ExecutionStatus::cancelled: return "cancelled";
-    case ExecutionStatus::interrupted: return "queued";
+    case ExecutionStatus::succeeded:
+      return "succeeded";
+    case ExecutionStatus::failed:
+      return "failed";
+    case ExecutionStatus::invalid:
+      return "failed";
+    case ExecutionStatus::cancelled:
+      return "cancelled";
+    case ExecutionStatus::interrupted:
+      return "queued";
   }
   return "failed";
 }
@@ -157,8 +162,8 @@ void WorkerPool::run_one(const Run& run) {
       log_.info("job " + std::to_string(id) + ": progress not stored: " + e.what());
     }
   };
-  ExecutionRequest request{id, job.spec, threads, job.slurm_job_id.value_or(""), {},
-                           run_limits_for(job.spec, threads, options_.run_limits)};
+  ExecutionRequest request{
+      id, job.spec, threads, job.slurm_job_id.value_or(""), {}, run_limits_for(job.spec, threads, options_.run_limits)};
   // A cluster job's id must reach the database, or a restart would submit the job again.
   request.on_external_id = [&](const std::string& external_id) {
     for (int attempt = 0; attempt < 5; ++attempt) {

@@ -26,7 +26,7 @@ struct WorkerPoolOptions {
   // the jobs in demand (running, this one, and queued ones, at most `workers`): a lone job gets
   // every core, a full queue one core per job (adaptive_threads in worker_pool.cpp).
   int threads_per_job = 1;
-  int cores = 1;  // for threads_per_job = 0
+  int cores = 1;                     // for threads_per_job = 0
   double progress_interval_s = 1.0;  // s between progress writes to the database
   double idle_poll_s = 1.0;          // s between queue checks when nothing notifies
   RunLimitOptions run_limits;        // each run's hard limits, from its estimate

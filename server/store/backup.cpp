@@ -17,7 +17,8 @@ namespace {
 class BackupHandle {
  public:
   BackupHandle(Db& to, Db& from) : to_(to), handle_(sqlite3_backup_init(to.handle(), "main", from.handle(), "main")) {
-    if (!handle_) throw DbError(sqlite3_extended_errcode(to.handle()), std::string("backup: ") + sqlite3_errmsg(to.handle()));
+    if (!handle_)
+      throw DbError(sqlite3_extended_errcode(to.handle()), std::string("backup: ") + sqlite3_errmsg(to.handle()));
   }
   ~BackupHandle() {
     if (handle_) sqlite3_backup_finish(handle_);
@@ -102,8 +103,8 @@ int run_backup_command(int argc, const char* const* argv) {
   }
   try {
     const BackupReport r = backup_database(db, out);
-    std::cout << "backed up " << db << " to " << out << ": " << r.pages << " pages, schema version "
-              << r.schema_version << ", " << r.jobs << " jobs; integrity ok\n";
+    std::cout << "backed up " << db << " to " << out << ": " << r.pages << " pages, schema version " << r.schema_version
+              << ", " << r.jobs << " jobs; integrity ok\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "scree-server backup: " << e.what() << "\n";

@@ -8,9 +8,9 @@
 namespace scree::server {
 
 struct BackupReport {
-  int pages = 0;                 // pages copied
-  int schema_version = 0;        // PRAGMA user_version of the copy
-  long long jobs = 0;            // rows in the jobs table of the copy
+  int pages = 0;           // pages copied
+  int schema_version = 0;  // PRAGMA user_version of the copy
+  long long jobs = 0;      // rows in the jobs table of the copy
 };
 
 // Throws DbError (SQLite failure, failed integrity check) or std::runtime_error (rename).

@@ -47,9 +47,10 @@ std::optional<CalibrationRow> find_calibration(Db& db, std::int64_t id) {
 }
 
 std::vector<CalibrationRow> list_calibrations(Db& db, const CalibrationFilter& f) {
-  Statement s = db.prepare("SELECT " + calibration_columns() +
-                           " FROM calibrations WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR experiment_id = ?2)"
-                           " AND (?3 IS NULL OR id < ?3) AND (?5 IS NULL OR owner_name = ?5) ORDER BY id DESC LIMIT ?4");
+  Statement s =
+      db.prepare("SELECT " + calibration_columns() +
+                 " FROM calibrations WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR experiment_id = ?2)"
+                 " AND (?3 IS NULL OR id < ?3) AND (?5 IS NULL OR owner_name = ?5) ORDER BY id DESC LIMIT ?4");
   s.bind(1, f.status);
   if (f.experiment_id) s.bind(2, *f.experiment_id);
   if (f.before_id) s.bind(3, *f.before_id);

@@ -19,7 +19,7 @@ inline constexpr WorkTable kCalibrations{
     "stage = NULL, simulations_done = 0, simulations_total = 0, jobs_submitted = 0, cache_hits = 0", "id", "0"};
 
 struct CalibrationProgress {
-  std::optional<std::string> stage;  // baseline, signatures, calibration, validation, holdouts, report
+  std::optional<std::string> stage;    // baseline, signatures, calibration, validation, holdouts, report
   std::int64_t simulations_done = 0;   // distinct simulations requested so far that have finished
   std::int64_t simulations_total = 0;  // distinct simulations requested so far (grows stage by stage)
   std::int64_t jobs_submitted = 0;     // of those, new jobs queued for this calibration

@@ -64,8 +64,7 @@ int Statement::index(std::string_view column) const {
     for (int i = 0; i < n; ++i) columns.emplace_back(sqlite3_column_name(stmt_, i), i);
   }
   const auto it = std::find_if(columns.begin(), columns.end(), [&](const auto& c) { return c.first == column; });
-  if (it == columns.end())
-    throw std::logic_error("no column '" + std::string(column) + "' in: " + sqlite3_sql(stmt_));
+  if (it == columns.end()) throw std::logic_error("no column '" + std::string(column) + "' in: " + sqlite3_sql(stmt_));
   return it->second;
 }
 
@@ -129,8 +128,8 @@ std::optional<std::string> Statement::opt_text(int column) const {
 }
 
 Db::Db(const std::string& path, bool read_only, const char* vfs) {
-  const int flags = (read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE)) |
-                    SQLITE_OPEN_NOMUTEX;
+  const int flags =
+      (read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE)) | SQLITE_OPEN_NOMUTEX;
   const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, vfs);
   if (rc != SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);

@@ -97,7 +97,7 @@ class Statement {
 
   sqlite3* db_;
   sqlite3_stmt* stmt_ = nullptr;
-  CachedStatement* cached_ = nullptr;  // set when borrowed
+  CachedStatement* cached_ = nullptr;                             // set when borrowed
   mutable std::vector<std::pair<std::string, int>> own_columns_;  // when not borrowed
 };
 

@@ -6,8 +6,10 @@ namespace {
 constexpr const char* kColumns = "id, name, lab, date, runout_m, document, created_at, owner_key, owner_name";
 
 ExperimentRow read_row(const Statement& s) {
-  return {s.int64("id"),       s.text("name"),     s.text("lab"),        s.text("date"),
-          s.real("runout_m"), s.text("document"), s.text("created_at"), {s.opt_text("owner_key"), s.opt_text("owner_name")}};
+  return {s.int64("id"),        s.text("name"),
+          s.text("lab"),        s.text("date"),
+          s.real("runout_m"),   s.text("document"),
+          s.text("created_at"), {s.opt_text("owner_key"), s.opt_text("owner_name")}};
 }
 }  // namespace
 

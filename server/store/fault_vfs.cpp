@@ -48,7 +48,9 @@ int failing(int io_error) {
 }
 
 int x_close(sqlite3_file* f) { return real_of(f)->pMethods->xClose(real_of(f)); }
-int x_read(sqlite3_file* f, void* p, int n, sqlite3_int64 off) { return real_of(f)->pMethods->xRead(real_of(f), p, n, off); }
+int x_read(sqlite3_file* f, void* p, int n, sqlite3_int64 off) {
+  return real_of(f)->pMethods->xRead(real_of(f), p, n, off);
+}
 int x_write(sqlite3_file* f, const void* p, int n, sqlite3_int64 off) {
   if (const int rc = failing(SQLITE_IOERR_WRITE)) return rc;
   return real_of(f)->pMethods->xWrite(real_of(f), p, n, off);
@@ -62,17 +64,25 @@ int x_file_size(sqlite3_file* f, sqlite3_int64* size) { return real_of(f)->pMeth
 int x_lock(sqlite3_file* f, int l) { return real_of(f)->pMethods->xLock(real_of(f), l); }
 int x_unlock(sqlite3_file* f, int l) { return real_of(f)->pMethods->xUnlock(real_of(f), l); }
 int x_check_reserved(sqlite3_file* f, int* out) { return real_of(f)->pMethods->xCheckReservedLock(real_of(f), out); }
-int x_file_control(sqlite3_file* f, int op, void* arg) { return real_of(f)->pMethods->xFileControl(real_of(f), op, arg); }
+int x_file_control(sqlite3_file* f, int op, void* arg) {
+  return real_of(f)->pMethods->xFileControl(real_of(f), op, arg);
+}
 int x_sector_size(sqlite3_file* f) { return real_of(f)->pMethods->xSectorSize(real_of(f)); }
 int x_device_characteristics(sqlite3_file* f) { return real_of(f)->pMethods->xDeviceCharacteristics(real_of(f)); }
 int x_shm_map(sqlite3_file* f, int page, int size, int extend, void volatile** p) {
   return real_of(f)->pMethods->xShmMap(real_of(f), page, size, extend, p);
 }
-int x_shm_lock(sqlite3_file* f, int offset, int n, int flags) { return real_of(f)->pMethods->xShmLock(real_of(f), offset, n, flags); }
+int x_shm_lock(sqlite3_file* f, int offset, int n, int flags) {
+  return real_of(f)->pMethods->xShmLock(real_of(f), offset, n, flags);
+}
 void x_shm_barrier(sqlite3_file* f) { real_of(f)->pMethods->xShmBarrier(real_of(f)); }
 int x_shm_unmap(sqlite3_file* f, int del) { return real_of(f)->pMethods->xShmUnmap(real_of(f), del); }
-int x_fetch(sqlite3_file* f, sqlite3_int64 off, int n, void** p) { return real_of(f)->pMethods->xFetch(real_of(f), off, n, p); }
-int x_unfetch(sqlite3_file* f, sqlite3_int64 off, void* p) { return real_of(f)->pMethods->xUnfetch(real_of(f), off, p); }
+int x_fetch(sqlite3_file* f, sqlite3_int64 off, int n, void** p) {
+  return real_of(f)->pMethods->xFetch(real_of(f), off, n, p);
+}
+int x_unfetch(sqlite3_file* f, sqlite3_int64 off, void* p) {
+  return real_of(f)->pMethods->xUnfetch(real_of(f), off, p);
+}
 
 int x_open(sqlite3_vfs*, sqlite3_filename name, sqlite3_file* file, int flags, int* out_flags) {
   FaultVfsState& s = state();
@@ -83,7 +93,9 @@ int x_open(sqlite3_vfs*, sqlite3_filename name, sqlite3_file* file, int flags, i
   return rc;
 }
 int x_delete(sqlite3_vfs*, const char* name, int sync) { return state().real->xDelete(state().real, name, sync); }
-int x_access(sqlite3_vfs*, const char* name, int flags, int* out) { return state().real->xAccess(state().real, name, flags, out); }
+int x_access(sqlite3_vfs*, const char* name, int flags, int* out) {
+  return state().real->xAccess(state().real, name, flags, out);
+}
 int x_full_pathname(sqlite3_vfs*, const char* name, int n, char* out) {
   return state().real->xFullPathname(state().real, name, n, out);
 }
@@ -107,9 +119,25 @@ const char* register_fault_vfs(const std::string& trigger_path) {
   }
   if (s.real) return s.vfs.zName;
   s.real = sqlite3_vfs_find(nullptr);
-  s.methods = {3,          x_close,     x_read,    x_write,       x_truncate,       x_sync,
-               x_file_size, x_lock,     x_unlock,  x_check_reserved, x_file_control, x_sector_size,
-               x_device_characteristics, x_shm_map, x_shm_lock, x_shm_barrier, x_shm_unmap, x_fetch, x_unfetch};
+  s.methods = {3,
+               x_close,
+               x_read,
+               x_write,
+               x_truncate,
+               x_sync,
+               x_file_size,
+               x_lock,
+               x_unlock,
+               x_check_reserved,
+               x_file_control,
+               x_sector_size,
+               x_device_characteristics,
+               x_shm_map,
+               x_shm_lock,
+               x_shm_barrier,
+               x_shm_unmap,
+               x_fetch,
+               x_unfetch};
   s.vfs.iVersion = 2;
   s.vfs.szOsFile = static_cast<int>(sizeof(FaultFile)) + s.real->szOsFile;
   s.vfs.mxPathname = s.real->mxPathname;

@@ -55,7 +55,8 @@ InsertOutcome insert_job(Db& db, const NewJob& job, const std::string& now) {
   }
   double total_kg = 0.0;
   for (const SpeciesMass& sp : job.species) total_kg += sp.mass_kg;
-  Statement spc = db.prepare("INSERT INTO job_species (job_id, species, mass_kg, mass_fraction) VALUES (?1, ?2, ?3, ?4)");
+  Statement spc =
+      db.prepare("INSERT INTO job_species (job_id, species, mass_kg, mass_fraction) VALUES (?1, ?2, ?3, ?4)");
   for (const SpeciesMass& sp : job.species) {
     spc.reset();
     spc.bind(1, id).bind(2, sp.name).bind(3, sp.mass_kg).bind(4, total_kg > 0 ? sp.mass_kg / total_kg : 0.0);
@@ -84,10 +85,11 @@ std::optional<CachedJob> find_job_by_spec_hash(Db& db, const std::string& spec_h
 }
 
 std::vector<JobRow> list_jobs(Db& db, const JobFilter& f) {
-  Statement s = db.prepare("SELECT " + job_columns() +
-                           " FROM jobs WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR name = ?2)"
-                           " AND (?3 IS NULL OR EXISTS (SELECT 1 FROM job_tags t WHERE t.job_id = jobs.id AND t.tag = ?3))"
-                           " AND (?4 IS NULL OR id < ?4) AND (?6 IS NULL OR owner_name = ?6) ORDER BY id DESC LIMIT ?5");
+  Statement s =
+      db.prepare("SELECT " + job_columns() +
+                 " FROM jobs WHERE (?1 IS NULL OR status = ?1) AND (?2 IS NULL OR name = ?2)"
+                 " AND (?3 IS NULL OR EXISTS (SELECT 1 FROM job_tags t WHERE t.job_id = jobs.id AND t.tag = ?3))"
+                 " AND (?4 IS NULL OR id < ?4) AND (?6 IS NULL OR owner_name = ?6) ORDER BY id DESC LIMIT ?5");
   s.bind(1, f.status).bind(2, f.name).bind(3, f.tag);
   if (f.before_id) s.bind(4, *f.before_id);
   s.bind(5, f.limit).bind(6, f.owner);

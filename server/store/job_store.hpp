@@ -18,10 +18,9 @@ namespace scree::server {
 // restart) still runs in the cluster: its cancel is requested, and the worker that re-attaches
 // to it carries the cancel out (scancel). Such jobs are claimed first, so that they are
 // re-attached without delay.
-inline constexpr WorkTable kJobs{
-    "jobs", "spec_sha256",
-    "progress_fraction = 0, progress_phase = NULL, progress_time_s = NULL, eta_s = NULL",
-    "slurm_job_id IS NULL, id", "slurm_job_id IS NOT NULL"};
+inline constexpr WorkTable kJobs{"jobs", "spec_sha256",
+                                 "progress_fraction = 0, progress_phase = NULL, progress_time_s = NULL, eta_s = NULL",
+                                 "slurm_job_id IS NULL, id", "slurm_job_id IS NOT NULL"};
 
 struct JobProgress {
   std::optional<std::string> phase;
@@ -82,7 +81,7 @@ std::optional<CachedJob> find_job_by_spec_hash(Db& db, const std::string& spec_h
 
 struct JobFilter {
   std::optional<std::string> status, name, tag, owner;  // owner: the creating key's name
-  std::optional<std::int64_t> before_id;  // cursor: only ids below this
+  std::optional<std::int64_t> before_id;                // cursor: only ids below this
   int limit = 50;
 };
 // Newest first; spec is not selected.

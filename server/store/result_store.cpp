@@ -14,12 +14,16 @@ std::optional<double> number_or_null(const nlohmann::json& doc, const nlohmann::
 void store_result(Db& db, std::int64_t job_id, const nlohmann::json& result, const std::string& now) {
   using P = nlohmann::json::json_pointer;
   Statement s = db.prepare(
-      "INSERT OR REPLACE INTO results (job_id, document, front_x_m, x95_m, x99_m, particles_moving, wall_s, created_at) "
+      "INSERT OR REPLACE INTO results (job_id, document, front_x_m, x95_m, x99_m, particles_moving, wall_s, "
+      "created_at) "
       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
   s.bind(1, job_id).bind(2, result.dump()).bind(3, number_or_null(result, P("/runout/front_x_m")));
   s.bind(4, number_or_null(result, P("/runout/x95_m"))).bind(5, number_or_null(result, P("/runout/x99_m")));
   const auto moving = number_or_null(result, P("/stats/particles_moving"));
-  if (moving) s.bind(6, static_cast<std::int64_t>(*moving)); else s.bind_null(6);
+  if (moving)
+    s.bind(6, static_cast<std::int64_t>(*moving));
+  else
+    s.bind_null(6);
   s.bind(7, number_or_null(result, P("/stats/wall_s"))).bind(8, now);
   s.run();
 

@@ -22,7 +22,7 @@ std::optional<std::string> find_result(Db& db, std::int64_t job_id);
 struct RunoutFilter {
   std::optional<std::string> name, tag, species;
   std::optional<double> min_fraction, max_fraction;  // species mass fraction of the job, 0..1
-  std::string sort_column = "job_id";                 // job_id, front_x_m, x95_m or x99_m
+  std::string sort_column = "job_id";                // job_id, front_x_m, x95_m or x99_m
   bool descending = true;
   int limit = 50;
   std::int64_t offset = 0;

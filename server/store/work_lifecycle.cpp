@@ -43,8 +43,8 @@ std::optional<Owner> find_owner(Db& db, std::string_view table, std::int64_t id)
 
 std::optional<InsertOutcome> find_idempotent(Db& db, const WorkTable& t, const std::string& key,
                                              const std::string& body_sha256, const Owner& owner) {
-  Statement s = db.prepare(sql(
-      {"SELECT id, owner_key, ", t.body_sha256, " AS body_sha256 FROM ", t.table, " WHERE idempotency_key = ?1"}));
+  Statement s = db.prepare(
+      sql({"SELECT id, owner_key, ", t.body_sha256, " AS body_sha256 FROM ", t.table, " WHERE idempotency_key = ?1"}));
   s.bind(1, key);
   if (!s.step()) return std::nullopt;
   const std::int64_t id = s.int64("id");
@@ -69,12 +69,13 @@ std::optional<std::int64_t> claim_next(Db& db, const WorkTable& t, const std::st
 void complete_running(Db& db, const WorkTable& t, std::int64_t id, const std::string& status,
                       const std::optional<std::string>& error, const std::string& now, std::string_view extra_set,
                       const std::function<void(Statement&)>& bind_extra) {
-  Statement s = db.prepare(sql({"UPDATE ", t.table,
-                                " SET status = CASE WHEN cancel_requested = 1 THEN 'cancelled' ELSE ?2 END, "
-                                "error = CASE WHEN cancel_requested = 1 THEN NULL ELSE ?3 END, "
-                                "finished_at = CASE WHEN ?2 = 'queued' AND cancel_requested = 0 THEN NULL ELSE ?4 END, ",
-                                extra_set, extra_set.empty() ? "" : ", ",
-                                "updated_at = ?4, revision = revision + 1 WHERE id = ?1 AND status = 'running'"}));
+  Statement s =
+      db.prepare(sql({"UPDATE ", t.table,
+                      " SET status = CASE WHEN cancel_requested = 1 THEN 'cancelled' ELSE ?2 END, "
+                      "error = CASE WHEN cancel_requested = 1 THEN NULL ELSE ?3 END, "
+                      "finished_at = CASE WHEN ?2 = 'queued' AND cancel_requested = 0 THEN NULL ELSE ?4 END, ",
+                      extra_set, extra_set.empty() ? "" : ", ",
+                      "updated_at = ?4, revision = revision + 1 WHERE id = ?1 AND status = 'running'"}));
   s.bind(1, id).bind(2, status).bind(3, error).bind(4, now);
   if (bind_extra) bind_extra(s);
   s.run();
@@ -95,8 +96,8 @@ CancelResult request_cancel(Db& db, const WorkTable& t, std::int64_t id, const s
     return {CancelOutcome::cancelled, status};
   }
   if (status == "running" || status == "queued") {
-    Statement u = db.prepare(sql(
-        {"UPDATE ", t.table, " SET cancel_requested = 1, updated_at = ?2, revision = revision + 1 WHERE id = ?1"}));
+    Statement u = db.prepare(
+        sql({"UPDATE ", t.table, " SET cancel_requested = 1, updated_at = ?2, revision = revision + 1 WHERE id = ?1"}));
     u.bind(1, id).bind(2, now);
     u.run();
     return {CancelOutcome::cancel_requested, status};

@@ -29,10 +29,10 @@ bool is_work_status(const std::string& s);
 // What differs between the tables of stored work. The texts are fixed SQL fragments from this
 // program (never request text).
 struct WorkTable {
-  std::string_view table;          // "jobs"
-  std::string_view body_sha256;    // the column holding the SHA-256 of the stored body
-  std::string_view claim_reset;    // SET items that reset the progress when a run starts
-  std::string_view claim_order;    // ORDER BY of the queued rows: the first is claimed
+  std::string_view table;        // "jobs"
+  std::string_view body_sha256;  // the column holding the SHA-256 of the stored body
+  std::string_view claim_reset;  // SET items that reset the progress when a run starts
+  std::string_view claim_order;  // ORDER BY of the queued rows: the first is claimed
   // An SQL expression over the row: true when a queued row still runs elsewhere (a Slurm job
   // re-attached after a restart), so that a cancel is requested rather than applied at once.
   std::string_view runs_while_queued;
@@ -90,8 +90,8 @@ std::optional<std::int64_t> claim_next(Db& db, const WorkTable& t, const std::st
 // from ?5 on. (SQLite evaluates every SET item on the row as it was, so cancel_requested there
 // tells whether the row ends as asked.)
 void complete_running(Db& db, const WorkTable& t, std::int64_t id, const std::string& status,
-                      const std::optional<std::string>& error, const std::string& now,
-                      std::string_view extra_set = {}, const std::function<void(Statement&)>& bind_extra = {});
+                      const std::optional<std::string>& error, const std::string& now, std::string_view extra_set = {},
+                      const std::function<void(Statement&)>& bind_extra = {});
 
 // A queued row is cancelled at once (unless it runs while queued: then, as for a running row, the
 // cancel is requested and whoever runs it stops it).

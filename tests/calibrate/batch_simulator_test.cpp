@@ -88,7 +88,12 @@ TEST(RunBatch, AFailedRunIsRetriedOnceWithAnotherSeed) {
   const std::vector<DepositCurves> out = run_batch(flaky, {a, b}, 1);
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(seen, (std::vector<std::uint64_t>{1, 2, 2 + kRetrySeedOffset}));
-  EXPECT_EQ(out[1].x_m, standin_simulator()([&] { JobSpec r = b; r.run.seed = 2 + kRetrySeedOffset; return r; }()).x_m);
+  EXPECT_EQ(out[1].x_m, standin_simulator()([&] {
+                          JobSpec r = b;
+                          r.run.seed = 2 + kRetrySeedOffset;
+                          return r;
+                        }())
+                            .x_m);
 
   const Simulator broken = [](const JobSpec&) -> DepositCurves { throw std::runtime_error("no deposit"); };
   try {

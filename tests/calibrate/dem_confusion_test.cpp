@@ -23,8 +23,8 @@
 
 #include "calibrate/dem_simulator.hpp"
 #include "calibrate/workflow.hpp"
-#include "spec/job_spec_json.hpp"
 #include "dem_trial_setup.hpp"
+#include "spec/job_spec_json.hpp"
 #include "trial_runner.hpp"
 
 namespace scree::calibrate {
@@ -34,7 +34,7 @@ struct Row {
   std::string id, truth_effect, expected_kind;
   double rolling_friction = 0.0;
   double base_friction_factor = 1.0;
-  double cohesion_j_m3 = 0.0;     // hidden sjkr cohesion energy density of grain-grain and grain-base contacts
+  double cohesion_j_m3 = 0.0;  // hidden sjkr cohesion energy density of grain-grain and grain-base contacts
   bool cohesion_in_library = false;
   std::uint64_t first_index = 0;  // trial k of this row is measured with seeds from first_index + k
   double truth_value() const { return truth_effect == "cohesion" ? cohesion_j_m3 : rolling_friction; }
@@ -68,8 +68,8 @@ Outcome run_trial(const JobSpec& base, const Row& row, std::uint64_t index) {
   o.chi2_after_critical = r.chi2_after_critical;
   for (const std::string& e : r.effects) o.effects += (o.effects.empty() ? "" : "+") + e;
   const bool names = r.kind == VerdictKind::named;
-  const bool truth_in = !row.truth_effect.empty() &&
-                        std::find(r.effects.begin(), r.effects.end(), row.truth_effect) != r.effects.end();
+  const bool truth_in =
+      !row.truth_effect.empty() && std::find(r.effects.begin(), r.effects.end(), row.truth_effect) != r.effects.end();
   o.truth_named = (names || r.kind == VerdictKind::ambiguous) && truth_in;
   o.wrong_named = names && !truth_in;
   if (o.truth_named)
@@ -93,8 +93,8 @@ std::vector<std::string> split(const std::string& s) {
 std::string rate(int x, int trials) {
   const auto [lo, hi] = testing::clopper_pearson(x, trials);
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%d / %d = %.0f %% [%.0f, %.0f]", x, trials, 100.0 * x / std::max(trials, 1), 100.0 * lo,
-                100.0 * hi);
+  std::snprintf(buf, sizeof buf, "%d / %d = %.0f %% [%.0f, %.0f]", x, trials, 100.0 * x / std::max(trials, 1),
+                100.0 * lo, 100.0 * hi);
   return buf;
 }
 
@@ -113,9 +113,10 @@ TEST(DemCalibrationTrials, ConfusionMatrix) {
                                 {"outside", "", "unexplained", 0.0, 1.0, 2e4, false, 5000}};
   const std::vector<std::string> wanted = split(env_rows ? env_rows : "none,rolling,rolling2,drift,cohesion,outside");
   const JobSpec base = testing::dem_trial_flume();
-  std::cout << "| row | trials | expected verdict | expected | named (truth) | named (wrong) | ambiguous | unexplained | "
-               "no_discrepancy | calibration_drift | value in 95 % interval | gap shrank | seconds |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout
+      << "| row | trials | expected verdict | expected | named (truth) | named (wrong) | ambiguous | unexplained | "
+         "no_discrepancy | calibration_drift | value in 95 % interval | gap shrank | seconds |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::ostringstream table;
   for (const Row& row : all) {
     if (std::find(wanted.begin(), wanted.end(), row.id) == wanted.end()) continue;
@@ -137,10 +138,10 @@ TEST(DemCalibrationTrials, ConfusionMatrix) {
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     auto n = [&](const char* k) { return kinds.contains(k) ? kinds.at(k) : 0; };
-    table << "| " << row.id << " | " << trials << " | " << row.expected_kind << " | " << rate(n(row.expected_kind.c_str()), trials)
-          << " | " << truth << " | " << wrong << " | " << n("ambiguous") << " | " << n("unexplained") << " | "
-          << n("no_discrepancy") << " | " << n("calibration_drift") << " | " << interval << " | " << shrank << " | "
-          << seconds << " |\n";
+    table << "| " << row.id << " | " << trials << " | " << row.expected_kind << " | "
+          << rate(n(row.expected_kind.c_str()), trials) << " | " << truth << " | " << wrong << " | " << n("ambiguous")
+          << " | " << n("unexplained") << " | " << n("no_discrepancy") << " | " << n("calibration_drift") << " | "
+          << interval << " | " << shrank << " | " << seconds << " |\n";
   }
   std::cout << table.str();
 }

@@ -8,8 +8,8 @@
 #include "calibrate/dem_simulator.hpp"
 #include "calibrate/report_json.hpp"
 #include "calibrate/workflow.hpp"
-#include "spec/job_spec_json.hpp"
 #include "dem_trial_setup.hpp"
+#include "spec/job_spec_json.hpp"
 
 namespace scree::calibrate {
 namespace {
@@ -22,8 +22,8 @@ TEST(DemEndToEnd, HiddenRollingResistanceIsNamedWithinItsIntervalAndTheW1GapHalv
   truth.run.seed = 777;
   const testing::MeasurementNoise weighing = testing::dem_trial_weighing();
   const DepositCurves truth_curves = dem(truth);
-  std::cout << "truth: " << truth_curves.cumulative_percent.at("all").back() << " % of the released mass at x = "
-            << truth_curves.x_m.back() << " m\n";
+  std::cout << "truth: " << truth_curves.cumulative_percent.at("all").back()
+            << " % of the released mass at x = " << truth_curves.x_m.back() << " m\n";
   const MeasuredExperiment measured = testing::weigh(truth_curves, weighing, 777, "reduced flume, hidden rolling");
 
   const WorkflowOptions options = testing::dem_trial_options();
@@ -36,13 +36,13 @@ TEST(DemEndToEnd, HiddenRollingResistanceIsNamedWithinItsIntervalAndTheW1GapHalv
             << "gap test: " << j["gap_test"].dump() << "\nvalidation: " << j["validation"].dump() << "\n";
   const nlohmann::json& o = j["observables"];
   for (std::size_t i = 0; i < o["names"].size(); ++i)
-    std::cout << "observable " << o["names"][i].get<std::string>() << ": measured " << o["measured"][i].dump() << " baseline "
-              << o["baseline_mean"][i].dump() << " calibrated " << o["calibrated_mean"][i].dump() << " sigma "
-              << o["sigma"][i].dump() << "\n";
+    std::cout << "observable " << o["names"][i].get<std::string>() << ": measured " << o["measured"][i].dump()
+              << " baseline " << o["baseline_mean"][i].dump() << " calibrated " << o["calibrated_mean"][i].dump()
+              << " sigma " << o["sigma"][i].dump() << "\n";
   for (const auto& c : j["candidates"])
-    std::cout << "candidate " << c["id"].get<std::string>() << ": chi2 " << c["chi2"].dump() << " drop " << c["chi2_drop"].dump()
-              << " fitted " << c["fitted_value"].dump() << " admissible " << c["admissible"].dump() << " fits "
-              << c["fits"].dump() << "\n";
+    std::cout << "candidate " << c["id"].get<std::string>() << ": chi2 " << c["chi2"].dump() << " drop "
+              << c["chi2_drop"].dump() << " fitted " << c["fitted_value"].dump() << " admissible "
+              << c["admissible"].dump() << " fits " << c["fits"].dump() << "\n";
   // The validation judges the calibrated model against its own runs' spread (workflow.cpp,
   // validate): against the baseline's, whose fronts are censored at the grid's end, x95 sat at
   // 8 sigma and the right effect was `unexplained` (issue 15).

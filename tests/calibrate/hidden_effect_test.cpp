@@ -60,8 +60,8 @@ std::string describe(const Tally& t) {
 
 struct Cell {
   const char* id;
-  double size;        // in detectable sizes
-  int min_truth;      // of kTrials: named (or in the ambiguous pair)
+  double size;    // in detectable sizes
+  int min_truth;  // of kTrials: named (or in the ambiguous pair)
 };
 
 class HiddenEffect : public ::testing::TestWithParam<Cell> {};
@@ -136,9 +136,12 @@ TEST(CalibrationTrials, OneTrialReport) {
   const auto a = s.find(':'), b = s.rfind(':');
   Trial t;
   const std::string id = s.substr(0, a);
-  if (id == "drift") t.drift = "base_friction";
-  else if (id == "outside") t.outside_effect = true;
-  else if (id != "none") t.hidden = id;
+  if (id == "drift")
+    t.drift = "base_friction";
+  else if (id == "outside")
+    t.outside_effect = true;
+  else if (id != "none")
+    t.hidden = id;
   t.value = std::stod(s.substr(a + 1, b - a - 1));
   t.index = std::stoull(s.substr(b + 1));
   nlohmann::json j = to_json(testing::run_trial(t).report);
@@ -160,16 +163,18 @@ TEST(CalibrationTrials, ConfusionMatrix) {
   const char* env_base = std::getenv("SCREE_CAL_BASELINE_TRIALS");
   const int n_base = env_base ? std::atoi(env_base) : std::max(n, 100);
   const std::vector<std::string> kinds = {"named", "ambiguous", "unexplained", "no_discrepancy", "calibration_drift"};
-  std::cout << "| hidden effect | size | trials | truth named or in pair | wrong named | named | ambiguous | unexplained | "
-               "no_discrepancy | calibration_drift | value in 95 % interval | gap shrank | held-out W1 reduction >= 50 % |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout
+      << "| hidden effect | size | trials | truth named or in pair | wrong named | named | ambiguous | unexplained | "
+         "no_discrepancy | calibration_drift | value in 95 % interval | gap shrank | held-out W1 reduction >= 50 % |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   struct Row {
     std::string label, size;
     Tally t;
     double seconds = 0.0;
   };
   std::vector<Row> rows;
-  auto row = [&](const std::string& label, const std::string& size, const Trial& proto, int trials, std::uint64_t first) {
+  auto row = [&](const std::string& label, const std::string& size, const Trial& proto, int trials,
+                 std::uint64_t first) {
     const auto t0 = std::chrono::steady_clock::now();
     const Tally t = run_cell(proto, trials, first);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -210,12 +215,13 @@ TEST(CalibrationTrials, ConfusionMatrix) {
   auto rate = [](int x, int trials) {
     const auto [lo, hi] = testing::clopper_pearson(x, trials);
     char buf[96];
-    std::snprintf(buf, sizeof buf, "%d / %d = %.1f %% [%.1f, %.1f]", x, trials, 100.0 * x / std::max(trials, 1), 100.0 * lo,
-                  100.0 * hi);
+    std::snprintf(buf, sizeof buf, "%d / %d = %.1f %% [%.1f, %.1f]", x, trials, 100.0 * x / std::max(trials, 1),
+                  100.0 * lo, 100.0 * hi);
     return std::string(buf);
   };
-  std::cout << "\n| row | false alarm (not no_discrepancy) | truth named or in pair | wrong named | held-out W1 -50 % | "
-               "value in interval (of truth named) | seconds |\n|---|---|---|---|---|---|---|\n";
+  std::cout
+      << "\n| row | false alarm (not no_discrepancy) | truth named or in pair | wrong named | held-out W1 -50 % | "
+         "value in interval (of truth named) | seconds |\n|---|---|---|---|---|---|---|\n";
   int wrong = 0, all = 0;
   for (const Row& r : rows) {
     wrong += r.t.wrong;

@@ -62,7 +62,8 @@ TEST(CalibrationReport, MarkdownHasTheVerdictTablesAndFigures) {
 }
 
 TEST(CalibrateCli, WritesTheReportsAndRejectsUnknownCandidates) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("scree_cal_cli_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("scree_cal_cli_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   testing::Trial t;
   t.hidden = "cohesion";
@@ -72,8 +73,9 @@ TEST(CalibrateCli, WritesTheReportsAndRejectsUnknownCandidates) {
   exp["deposit"] = {{"x_m", m.deposit.x_m}, {"cumulative_percent", m.deposit.cumulative_percent}};
   std::ofstream(dir / "exp.json") << exp.dump();
   std::ofstream(dir / "job.json") << to_json(testing::standin_base()).dump();
-  const std::string base = std::string(SCREE_SIM_PATH) + " calibrate --experiment " + (dir / "exp.json").string() + " --base " +
-                           (dir / "job.json").string() + " --simulator standin --out " + (dir / "report.json").string();
+  const std::string base = std::string(SCREE_SIM_PATH) + " calibrate --experiment " + (dir / "exp.json").string() +
+                           " --base " + (dir / "job.json").string() + " --simulator standin --out " +
+                           (dir / "report.json").string();
   ASSERT_EQ(std::system((base + " --threads 2 > /dev/null").c_str()), 0);
   std::ifstream in(dir / "report.json");
   const nlohmann::json j = nlohmann::json::parse(in);

@@ -25,7 +25,8 @@ TEST(Observables, RunsThatLostTheirGrainsAreCensoredNotErrors) {
   DepositCurves nothing_left;  // no curves, no runout
   const Eigen::VectorXd y0 = observe(layout, nothing_left);
   ASSERT_EQ(static_cast<std::size_t>(y0.size()), layout.size());
-  for (Eigen::Index i = 0; i + 1 < y0.size(); ++i) EXPECT_DOUBLE_EQ(y0[i], 2.0) << layout.names[static_cast<std::size_t>(i)];
+  for (Eigen::Index i = 0; i + 1 < y0.size(); ++i)
+    EXPECT_DOUBLE_EQ(y0[i], 2.0) << layout.names[static_cast<std::size_t>(i)];
   EXPECT_DOUBLE_EQ(y0[y0.size() - 1], 100.0);
 
   // The small grains stayed (all by 1.0 m), the large left: their quantiles at the last edge.
@@ -256,8 +257,8 @@ TEST(NullCalibration, MatchesChiSquareWhenTheNoiseIsKnown) {
   EXPECT_NEAR(c.gap_critical, chi2_quantile(10, 0.95), 1.0);
   EXPECT_NEAR(c.gap_mean, 10.0, 0.3);
   EXPECT_NEAR(c.existing_critical, chi2_quantile(9, 0.95), 1.0);
-  EXPECT_NEAR(c.beyond_critical, 2.71, 0.4);       // chi-bar-square: chi2_1 at 0.90
-  EXPECT_NEAR(c.interval_delta[0], 3.84, 0.5);     // two-sided chi2_1
+  EXPECT_NEAR(c.beyond_critical, 2.71, 0.4);                       // chi-bar-square: chi2_1 at 0.90
+  EXPECT_NEAR(c.interval_delta[0], 3.84, 0.5);                     // two-sided chi2_1
   EXPECT_NEAR(c.single_critical[0], chi2_quantile(9, 0.95), 1.2);  // one-sided: between 8 and 9 dof
 }
 

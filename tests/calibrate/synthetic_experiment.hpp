@@ -50,8 +50,10 @@ inline MeasuredExperiment weigh(const DepositCurves& sim, const MeasurementNoise
     double run = 0.0;
     for (std::size_t k = 0; k < at.size(); ++k) {
       run += bins[k];
-      if (noise.percent_of_released) cum[k] = std::min(100.0, run);
-      else cum[k] = total > 0.0 ? std::min(100.0, 100.0 * run / total) : 0.0;
+      if (noise.percent_of_released)
+        cum[k] = std::min(100.0, run);
+      else
+        cum[k] = total > 0.0 ? std::min(100.0, 100.0 * run / total) : 0.0;
     }
     e.deposit.cumulative_percent[curve] = cum;
   }

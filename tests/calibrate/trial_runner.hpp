@@ -14,19 +14,19 @@
 namespace scree::calibrate::testing {
 
 struct Trial {
-  std::string hidden;          // candidate id switched on in the data; "" = none
-  double value = 0.0;          // its value in the data
-  std::string drift;           // existing candidate id changed by drift_factor; "" = none
+  std::string hidden;  // candidate id switched on in the data; "" = none
+  double value = 0.0;  // its value in the data
+  std::string drift;   // existing candidate id changed by drift_factor; "" = none
   double drift_factor = 1.2;
-  bool outside_effect = false; // a sill at x = 0.8 m (not in the library)
-  std::uint64_t index = 0;     // trial number: seeds and perturbations
-  bool holdout = true;         // also predict a held-out mixture
+  bool outside_effect = false;  // a sill at x = 0.8 m (not in the library)
+  std::uint64_t index = 0;      // trial number: seeds and perturbations
+  bool holdout = true;          // also predict a held-out mixture
 };
 
 struct TrialOutcome {
   CalibrationReport report;
-  bool truth_named = false;     // named, or in the ambiguous pair
-  bool wrong_named = false;     // named (confidently) without the truth
+  bool truth_named = false;  // named, or in the ambiguous pair
+  bool wrong_named = false;  // named (confidently) without the truth
   bool value_in_interval = false;
   double holdout_reduction = 0.0;
 };
@@ -113,8 +113,10 @@ inline std::pair<double, double> clopper_pearson(int successes, int trials, doub
     }
     return 0.5 * (lo + hi);
   };
-  const double lower = successes == 0 ? 0.0 : bisect([&](double p) { return binomial_cdf(successes - 1, trials, p); }, 1.0 - tail);
-  const double upper = successes == trials ? 1.0 : bisect([&](double p) { return binomial_cdf(successes, trials, p); }, tail);
+  const double lower =
+      successes == 0 ? 0.0 : bisect([&](double p) { return binomial_cdf(successes - 1, trials, p); }, 1.0 - tail);
+  const double upper =
+      successes == trials ? 1.0 : bisect([&](double p) { return binomial_cdf(successes, trials, p); }, tail);
   return {lower, upper};
 }
 

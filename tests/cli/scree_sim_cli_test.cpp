@@ -79,7 +79,8 @@ TEST_F(ScreeSimCli, ValidatePrintsTheCostEstimate) {
 TEST_F(ScreeSimCli, InvalidSpecExitsTwoAndNamesEveryBadField) {
   const fs::path job = write("bad.json", R"({"species": [{"name": "s", "mass_kg": -1, "diameter_min_m": 0.02,
       "diameter_max_m": 0.01}], "contact": {"flow_base": {"restitution": 1.5}}})");
-  for (const std::string& cmd : {"validate " + job.string(), "run " + job.string() + " --out " + (dir_ / "r.json").string()}) {
+  for (const std::string& cmd :
+       {"validate " + job.string(), "run " + job.string() + " --out " + (dir_ / "r.json").string()}) {
     const Outcome o = run(cmd);
     EXPECT_EQ(o.exit_code, 2) << o.output;
     EXPECT_NE(o.output.find("/species/0/mass_kg"), std::string::npos) << o.output;

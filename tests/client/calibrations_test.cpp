@@ -30,7 +30,10 @@ nlohmann::json measured() {
 }
 
 std::vector<std::string> small_options() {
-  return {"--candidates", "rolling_resistance", "--seeds", "2", "--design-levels", "2", "--existing-levels", "1",
+  return {"--candidates",      "rolling_resistance",
+          "--seeds",           "2",
+          "--design-levels",   "2",
+          "--existing-levels", "1",
           "--probe-multiples", "3"};
 }
 
@@ -42,9 +45,11 @@ TEST_F(ClientCalibrations, BadInputIsAUsageErrorWithTheServersPointers) {
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.err.find("HTTP 422"), std::string::npos) << unknown.err;
   EXPECT_NE(unknown.err.find("\n  /experiment_id: no experiment 4242"), std::string::npos) << unknown.err;
-  const ClientRun candidate = client({"calibrate", exp, "--base", base, "--candidates", "rolling_resistance,telekinesis"});
+  const ClientRun candidate =
+      client({"calibrate", exp, "--base", base, "--candidates", "rolling_resistance,telekinesis"});
   EXPECT_EQ(candidate.exit_code, 2);
-  EXPECT_NE(candidate.err.find("\n  /candidates/1: unknown candidate 'telekinesis'"), std::string::npos) << candidate.err;
+  EXPECT_NE(candidate.err.find("\n  /candidates/1: unknown candidate 'telekinesis'"), std::string::npos)
+      << candidate.err;
   nlohmann::json bad = reduced_flume();
   bad["run"]["end_time_s"] = -1;
   const ClientRun base_error = client({"calibrate", exp, "--base", write_json(dir(), "bad.json", bad)});

@@ -32,7 +32,6 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
-
 // The client's environment: SCREE_SERVER, SCREE_API_KEY and SCREE_CA_FILE removed, then `env` applied.
 void apply_env(const Env& env) {
   ::unsetenv("SCREE_SERVER");

@@ -66,7 +66,8 @@ TEST_F(ClientExperiments, CompareShowsTheGapTable) {
   const ClientRun run = client({"compare", finished_job_id(), eid});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("CURVE  RMSE_%"), std::string::npos) << run.out;
-  for (const char* curve : {"\nall  ", "\nlarge  ", "\nsmall  "}) EXPECT_NE(run.out.find(curve), std::string::npos) << curve;
+  for (const char* curve : {"\nall  ", "\nlarge  ", "\nsmall  "})
+    EXPECT_NE(run.out.find(curve), std::string::npos) << curve;
   EXPECT_NE(run.out.find("\nfront   -1.15"), std::string::npos) << run.out;
 
   const ClientRun json = client({"--json", "compare", finished_job_id(), eid});
@@ -89,7 +90,8 @@ TEST_F(ClientExperiments, PlotOverlaysTheMeasuredCurves) {
   EXPECT_TRUE(xml_elements_balanced(b));
   auto series = [](const std::string& svg) {
     std::size_t n = 0;
-    for (std::size_t i = svg.find("class=\"series\""); i != std::string::npos; i = svg.find("class=\"series\"", i + 1)) ++n;
+    for (std::size_t i = svg.find("class=\"series\""); i != std::string::npos; i = svg.find("class=\"series\"", i + 1))
+      ++n;
     return n;
   };
   EXPECT_EQ(series(b), series(a) + 3) << "measured all, large and small";

@@ -40,7 +40,8 @@ class FakeServer::Connection {
     return ssl_ != nullptr ? SSL_read(ssl_, buffer, size) : ::recv(fd_, buffer, static_cast<std::size_t>(size), 0);
   }
   bool write(const std::string& bytes) {
-    if (ssl_ != nullptr) return SSL_write(ssl_, bytes.data(), static_cast<int>(bytes.size())) == static_cast<int>(bytes.size());
+    if (ssl_ != nullptr)
+      return SSL_write(ssl_, bytes.data(), static_cast<int>(bytes.size())) == static_cast<int>(bytes.size());
     return ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL) == static_cast<long>(bytes.size());
   }
 
@@ -145,8 +146,8 @@ TlsFiles make_self_signed_certificate(const std::string& dir) {
   TlsFiles files{dir + "/cert.pem", dir + "/key.pem"};
   const std::string command =
       "openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 1 -subj /CN=127.0.0.1"
-      " -addext subjectAltName=IP:127.0.0.1,DNS:localhost -keyout '" + files.private_key_pem + "' -out '" +
-      files.certificate_pem + "' >/dev/null 2>&1";
+      " -addext subjectAltName=IP:127.0.0.1,DNS:localhost -keyout '" +
+      files.private_key_pem + "' -out '" + files.certificate_pem + "' >/dev/null 2>&1";
   if (std::system(command.c_str()) != 0) throw std::runtime_error("openssl could not make a test certificate");
   return files;
 }

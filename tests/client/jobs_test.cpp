@@ -199,8 +199,8 @@ TEST(ClientJobsServer, ApiKeyComesFromTheEnvironment) {
 TEST(ClientJobsServer, FailedJobExitsFourWithItsError) {
   TempDir dir;
   Server server(dir.path() / "failing.db", {"--sim", "/bin/false"});  // every run fails
-  const ClientRun run = scree({"--server", server.url(), "submit", write_json(dir.path(), "job.json", tiny_spec("doomed")),
-                         "--wait"});
+  const ClientRun run =
+      scree({"--server", server.url(), "submit", write_json(dir.path(), "job.json", tiny_spec("doomed")), "--wait"});
   EXPECT_EQ(run.exit_code, 4) << run.err;
   EXPECT_NE(run.out.find("failed"), std::string::npos) << run.out;
 }

@@ -67,8 +67,9 @@ TEST(ClientOffline, UnreachableServerExitsThree) {
   EXPECT_EQ(run.exit_code, 3);
   EXPECT_NE(run.err.find("server unreachable at http://127.0.0.1:1"), std::string::npos) << run.err;
   TempDir dir;
-  EXPECT_EQ(scree({"--server", "http://127.0.0.1:1", "submit", write_json(dir.path(), "j.json", tiny_spec("x"))}).exit_code,
-            3);
+  EXPECT_EQ(
+      scree({"--server", "http://127.0.0.1:1", "submit", write_json(dir.path(), "j.json", tiny_spec("x"))}).exit_code,
+      3);
 }
 
 }  // namespace

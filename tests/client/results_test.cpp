@@ -122,7 +122,7 @@ TEST_F(ClientResults, PlotWritesAnSvgWithThePlottedCurves) {
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
   EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);
   EXPECT_GE(count_of(svg, "<g class=\"panel\""), 4u);  // deposit, ⟨E_k⟩, Z, α
-  EXPECT_GE(count_of(svg, "<polyline"), 6u);            // all/large/small + three time series
+  EXPECT_GE(count_of(svg, "<polyline"), 6u);           // all/large/small + three time series
   EXPECT_NE(svg.find("<polyline points=\""), std::string::npos);
   EXPECT_EQ(client({"plot", finished_job_id(), "--out", (dir() / "plot.gif").string()}).exit_code, 2);
   EXPECT_EQ(client({"plot", finished_job_id()}).exit_code, 2);
@@ -167,7 +167,8 @@ std::string character_data(const std::string& xml) {
       continue;
     }
     bool replaced = false;
-    for (const auto& [entity, c] : {std::pair{"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}})
+    for (const auto& [entity, c] :
+         {std::pair{"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}})
       if (xml.compare(i, std::string(entity).size(), entity) == 0) {
         out += c;
         i += std::string(entity).size();
@@ -215,13 +216,14 @@ TEST_F(ClientResults, PlotPngDrawsEveryLabelInAFontThatHasItsCharacters) {
   const std::vector<SvgLabel> labels = horizontal_labels(svg);
   ASSERT_GE(labels.size(), 40u);  // titles, ticks, axis labels, legends
   bool legend_found = false;
-  const double scale = 2.0;       // pixels per SVG unit
+  const double scale = 2.0;  // pixels per SVG unit
   for (const SvgLabel& label : labels) {
     SCOPED_TRACE(label.text);
     legend_found = legend_found || label.text == "measured: WSL Φ_L large µ ⟨1⟩";
     // The first character's box: one font size wide, from the baseline up by a font size.
-    const double left = label.anchor == "start" ? label.x : label.anchor == "end" ? label.x - label.font_size
-                                                                                  : label.x - label.font_size / 2;
+    const double left = label.anchor == "start" ? label.x
+                        : label.anchor == "end" ? label.x - label.font_size
+                                                : label.x - label.font_size / 2;
     const auto px = [scale](double v) { return static_cast<std::size_t>(std::max(0.0, v * scale)); };
     EXPECT_GT(png.ink(px(left), px(label.y - label.font_size), px(left + label.font_size), px(label.y)), 5u);
   }

@@ -38,8 +38,9 @@ class ClientServerTest : public ::testing::Test {
 
   // The `scree submit --wait` run of a tiny job named "client-tiny"; its id is the first line.
   static const ClientRun& finished_job() {
-    if (!job_) job_ = std::make_unique<ClientRun>(client({"submit", write_json(dir(), "tiny.json", tiny_spec("client-tiny")),
-                                                    "--wait"}));
+    if (!job_)
+      job_ = std::make_unique<ClientRun>(
+          client({"submit", write_json(dir(), "tiny.json", tiny_spec("client-tiny")), "--wait"}));
     return *job_;
   }
   static std::string finished_job_id() {

@@ -35,7 +35,7 @@ TEST(ClientPng, ShapesHaveTheirColourOpacityAndPlace) {
                                 2.0);
   ASSERT_EQ(image.width_px, 80u);  // 40 x 30 SVG units at 2 pixels each
   ASSERT_EQ(image.height_px, 60u);
-  EXPECT_FALSE(image.has_alpha);   // opaque RGB on white paper
+  EXPECT_FALSE(image.has_alpha);  // opaque RGB on white paper
   const Rgb red = image.at(30, 20);
   EXPECT_EQ(red.r, 255);
   EXPECT_EQ(red.g, 0);
@@ -49,12 +49,13 @@ TEST(ClientPng, ShapesHaveTheirColourOpacityAndPlace) {
 }
 
 TEST(ClientPng, StrokesAreClippedAndDashed) {
-  const PngImage image = render(
-      svg("<clipPath id=\"c\"><rect x=\"0\" y=\"0\" width=\"20\" height=\"30\"/></clipPath>\n"
-          "<g clip-path=\"url(#c)\"><polyline points=\"0,10 40,10\" fill=\"none\" stroke=\"#000000\" "
-          "stroke-width=\"2\"/></g>\n"
-          "<line x1=\"0\" y1=\"20\" x2=\"40\" y2=\"20\" stroke=\"#000000\" stroke-width=\"2\" stroke-dasharray=\"5 5\"/>\n"),
-      1.0);
+  const PngImage image =
+      render(svg("<clipPath id=\"c\"><rect x=\"0\" y=\"0\" width=\"20\" height=\"30\"/></clipPath>\n"
+                 "<g clip-path=\"url(#c)\"><polyline points=\"0,10 40,10\" fill=\"none\" stroke=\"#000000\" "
+                 "stroke-width=\"2\"/></g>\n"
+                 "<line x1=\"0\" y1=\"20\" x2=\"40\" y2=\"20\" stroke=\"#000000\" stroke-width=\"2\" "
+                 "stroke-dasharray=\"5 5\"/>\n"),
+             1.0);
   EXPECT_GT(image.ink(2, 9, 17, 10), 25u);   // the line inside the clip
   EXPECT_EQ(image.ink(21, 8, 39, 12), 0u);   // and nothing of it outside
   EXPECT_GT(image.ink(1, 19, 3, 20), 4u);    // first dash (0..5)
@@ -64,19 +65,22 @@ TEST(ClientPng, StrokesAreClippedAndDashed) {
 
 TEST(ClientPng, TextIsDrawnWhereItIsAnchored) {
   // 10 px DejaVu Sans: capitals about 7 px above the baseline at y = 20, "Abcd" about 26 px wide.
-  const PngImage start = render(svg("<text x=\"4\" y=\"20\" font-size=\"10\" fill=\"#222222\">Abcd</text>\n", 60, 30), 1.0);
+  const PngImage start =
+      render(svg("<text x=\"4\" y=\"20\" font-size=\"10\" fill=\"#222222\">Abcd</text>\n", 60, 30), 1.0);
   EXPECT_GT(start.ink(4, 12, 32, 20), 20u);
   EXPECT_EQ(start.ink(0, 0, 59, 10), 0u);
   EXPECT_EQ(start.ink(36, 0, 59, 29), 0u);
-  const PngImage end = render(
-      svg("<text x=\"56\" y=\"20\" font-size=\"10\" text-anchor=\"end\" fill=\"#222222\">A&amp;&#946;</text>\n", 60, 30),
-      1.0);
+  const PngImage end =
+      render(svg("<text x=\"56\" y=\"20\" font-size=\"10\" text-anchor=\"end\" fill=\"#222222\">A&amp;&#946;</text>\n",
+                 60, 30),
+             1.0);
   EXPECT_GT(end.ink(34, 12, 57, 22), 15u);
   EXPECT_EQ(end.ink(0, 0, 30, 29), 0u);
-  const PngImage rotated = render(svg("<text x=\"20\" y=\"25\" font-size=\"10\" text-anchor=\"middle\" fill=\"#000000\" "
-                                      "transform=\"rotate(-90 20 25)\">HH</text>\n",
-                                      40, 50),
-                                  1.0);
+  const PngImage rotated =
+      render(svg("<text x=\"20\" y=\"25\" font-size=\"10\" text-anchor=\"middle\" fill=\"#000000\" "
+                 "transform=\"rotate(-90 20 25)\">HH</text>\n",
+                 40, 50),
+             1.0);
   EXPECT_GT(rotated.ink(12, 17, 20, 33), 20u);  // a column of text, read bottom to top
   EXPECT_EQ(rotated.ink(23, 0, 39, 49), 0u);
   EXPECT_EQ(rotated.ink(0, 0, 39, 14), 0u);
@@ -107,7 +111,8 @@ TEST(ClientPng, TheExamplesNamesHaveGlyphs) {
     std::ifstream in(entry.path());
     const nlohmann::json spec = nlohmann::json::parse(in);
     names += spec.value("name", std::string());
-    for (const auto& species : spec.value("species", nlohmann::json::array())) names += species.value("name", std::string());
+    for (const auto& species : spec.value("species", nlohmann::json::array()))
+      names += species.value("name", std::string());
     ++files;
   }
   ASSERT_GE(files, 8u);

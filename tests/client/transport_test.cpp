@@ -104,8 +104,9 @@ TEST_F(ClientHttps, WorksWithTheServersCaFile) {
   const std::string r = server.requests().at(0);
   EXPECT_NE(r.find("\r\nHost: 127.0.0.1:" + std::to_string(server.port()) + "\r\n"), std::string::npos) << r;
   // The same CA file from the environment.
-  EXPECT_EQ(scree({"--server", url_of(server, "https"), "status", "7"}, {"SCREE_CA_FILE=" + tls_.certificate_pem}).exit_code,
-            0);
+  EXPECT_EQ(
+      scree({"--server", url_of(server, "https"), "status", "7"}, {"SCREE_CA_FILE=" + tls_.certificate_pem}).exit_code,
+      0);
 }
 
 TEST_F(ClientHttps, AnUntrustedCertificateIsUnreachableWithTheReason) {
@@ -126,8 +127,8 @@ TEST_F(ClientHttps, InsecureSkipsTheCertificateCheck) {
 }
 
 TEST(ClientTransport, ServerUrlsAreChecked) {
-  for (const char* url : {"ftp://example.org", "http://", "http://host:99999", "http://host:8x", "http://user@host",
-                          "https://host/a?b"})
+  for (const char* url :
+       {"ftp://example.org", "http://", "http://host:99999", "http://host:8x", "http://user@host", "https://host/a?b"})
     EXPECT_EQ(scree({"--server", url, "list"}).exit_code, 2) << url;
   EXPECT_EQ(scree({"--timeout", "0", "list"}).exit_code, 2);
   EXPECT_EQ(scree({"--timeout", "inf", "list"}).exit_code, 2);

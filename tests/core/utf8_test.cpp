@@ -10,8 +10,8 @@ namespace {
 TEST(Utf8, CountsCodePoints) {
   EXPECT_EQ(utf8_length(""), 0u);
   EXPECT_EQ(utf8_length("large"), 5u);
-  EXPECT_EQ(utf8_length("Φ_L"), 3u);            // Φ is two bytes
-  EXPECT_EQ(utf8_length("⟨E_k⟩ µ"), 7u);        // ⟨ ⟩ are three bytes each
+  EXPECT_EQ(utf8_length("Φ_L"), 3u);               // Φ is two bytes
+  EXPECT_EQ(utf8_length("⟨E_k⟩ µ"), 7u);           // ⟨ ⟩ are three bytes each
   EXPECT_EQ(utf8_length("\xF0\x9F\x98\x80"), 1u);  // one four-byte emoji
 }
 
@@ -25,11 +25,11 @@ TEST(Utf8, SequenceLengthsOfWellFormedText) {
 }
 
 TEST(Utf8, MalformedSequencesAreZero) {
-  EXPECT_EQ(utf8_sequence_at("\xFF", 0), 0u);          // never a lead byte
-  EXPECT_EQ(utf8_sequence_at("\xC0\xAF", 0), 0u);      // overlong lead
-  EXPECT_EQ(utf8_sequence_at("\x80", 0), 0u);          // a lone continuation byte
-  EXPECT_EQ(utf8_sequence_at("\xCE", 0), 0u);          // truncated at the end
-  EXPECT_EQ(utf8_sequence_at("\xE2\x88x", 0), 0u);     // a continuation byte missing
+  EXPECT_EQ(utf8_sequence_at("\xFF", 0), 0u);              // never a lead byte
+  EXPECT_EQ(utf8_sequence_at("\xC0\xAF", 0), 0u);          // overlong lead
+  EXPECT_EQ(utf8_sequence_at("\x80", 0), 0u);              // a lone continuation byte
+  EXPECT_EQ(utf8_sequence_at("\xCE", 0), 0u);              // truncated at the end
+  EXPECT_EQ(utf8_sequence_at("\xE2\x88x", 0), 0u);         // a continuation byte missing
   EXPECT_EQ(utf8_sequence_at("\xF5\x80\x80\x80", 0), 0u);  // beyond U+10FFFF
 }
 

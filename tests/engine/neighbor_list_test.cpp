@@ -8,9 +8,9 @@
 
 #include <omp.h>
 
+#include "contact/contact_history.hpp"
 #include "core/rng.hpp"
 #include "engine/test_scene.hpp"
-#include "contact/contact_history.hpp"
 #include "neighbor/pair_list.hpp"
 
 namespace scree {
@@ -30,8 +30,8 @@ struct Config {
   std::size_t moving = 0;
 };
 
-Config random_config(std::uint64_t seed, std::size_t moving, std::size_t fixed, double box_m,
-                     double r_min, double r_max) {
+Config random_config(std::uint64_t seed, std::size_t moving, std::size_t fixed, double box_m, double r_min,
+                     double r_max) {
   Rng rng(seed);
   Config c;
   for (std::size_t i = 0; i < moving + fixed; ++i) {
@@ -160,8 +160,8 @@ TEST(PairList, RunKeepsEveryTouchingPairListedAcrossRebuilds) {
   walls.push_back(Wall::rectangle(Vec3(0, L, 0), Vec3(L, 0, 0), Vec3(0, 0, H), 0));
   SimulationSettings s;
   s.sort_every_rebuilds = 2;
-  Simulation sim(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.5, 0.0, 0.5}),
-                 std::move(store), walls);
+  Simulation sim(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.5, 0.0, 0.5}), std::move(store),
+                 walls);
   const std::uint64_t rebuilds_at_start = sim.neighbor_rebuilds();
   for (int block = 0; block < 40; ++block) {
     sim.run_steps(250);
@@ -174,8 +174,10 @@ TEST(PairList, RunKeepsEveryTouchingPairListedAcrossRebuilds) {
         if (j == i || (j < sim.particles().moving_count() && j < i)) continue;
         if ((x[i] - x[j]).norm() < r[i] + r[j]) {
           ++touching;
-          const bool found = listed.count({std::uint32_t(i), std::uint32_t(j)}) || listed.count({std::uint32_t(j), std::uint32_t(i)});
-          ASSERT_TRUE(found) << "touching pair " << i << "," << j << " missing after " << sim.neighbor_rebuilds() << " rebuilds";
+          const bool found =
+              listed.count({std::uint32_t(i), std::uint32_t(j)}) || listed.count({std::uint32_t(j), std::uint32_t(i)});
+          ASSERT_TRUE(found) << "touching pair " << i << "," << j << " missing after " << sim.neighbor_rebuilds()
+                             << " rebuilds";
         }
       }
     if (block == 39) {

@@ -63,8 +63,8 @@ Simulation make_gas(int threads) {
   s.gravity_m_s2 = Vec3::Zero();
   s.rolling_model = RollingModel::epsd2;
   s.parallel_min_items = 1;  // the parallel loops too, when the test runs with two threads
-  return Simulation(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.3, 0.1, 1.0}),
-                    std::move(store), closed_box(0.1));
+  return Simulation(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.3, 0.1, 1.0}), std::move(store),
+                    closed_box(0.1));
 }
 
 void expect_no_allocation_after_warm_up(int threads) {

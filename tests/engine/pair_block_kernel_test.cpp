@@ -92,10 +92,14 @@ Expected reference(const Contact& k, const PairKernelOptions& o) {
 
 Expected reference_for(const Contact& k, const PairKernelOptions& o) {
   switch (o.rolling) {
-    case RollingModel::none: return reference<RollingNone>(k, o);
-    case RollingModel::cdt: return reference<RollingCdt>(k, o);
-    case RollingModel::epsd: return reference<RollingEpsd>(k, o);
-    case RollingModel::epsd2: return reference<RollingEpsd2>(k, o);
+    case RollingModel::none:
+      return reference<RollingNone>(k, o);
+    case RollingModel::cdt:
+      return reference<RollingCdt>(k, o);
+    case RollingModel::epsd:
+      return reference<RollingEpsd>(k, o);
+    case RollingModel::epsd2:
+      return reference<RollingEpsd2>(k, o);
   }
   return {};
 }
@@ -126,7 +130,8 @@ void expect_same(const Vec3& want, double x, double y, double z, const std::stri
 
 TEST(PairBlockKernel, EqualsTheReferenceFunctionsBitForBitForEveryModel) {
   std::mt19937_64 g(20261215);
-  const RollingModel rolling_models[] = {RollingModel::none, RollingModel::cdt, RollingModel::epsd, RollingModel::epsd2};
+  const RollingModel rolling_models[] = {RollingModel::none, RollingModel::cdt, RollingModel::epsd,
+                                         RollingModel::epsd2};
   const CoulombTest coulomb_tests[] = {CoulombTest::spring_and_dashpot, CoulombTest::spring_only};
   const HistoryFrame frames[] = {HistoryFrame::rotate, HistoryFrame::liggghts};
   std::size_t sliding = 0, plastic = 0, checked = 0;
@@ -149,8 +154,9 @@ TEST(PairBlockKernel, EqualsTheReferenceFunctionsBitForBitForEveryModel) {
             for (std::size_t s = 0; s < 61; ++s) {
               const Expected e = reference_for(contacts[s], o);
               const std::string what = "contact " + std::to_string(s) + " rolling " + std::to_string(int(rolling)) +
-                                       " coulomb " + std::to_string(int(coulomb)) + " frame " + std::to_string(int(frame)) +
-                                       " pull " + std::to_string(pull) + " dt " + std::to_string(dt);
+                                       " coulomb " + std::to_string(int(coulomb)) + " frame " +
+                                       std::to_string(int(frame)) + " pull " + std::to_string(pull) + " dt " +
+                                       std::to_string(dt);
               expect_same(e.force_n, block.fx[s], block.fy[s], block.fz[s], what + " force");
               expect_same(e.torque_i_n_m, block.tix[s], block.tiy[s], block.tiz[s], what + " torque i");
               expect_same(e.torque_j_n_m, block.tjx[s], block.tjy[s], block.tjz[s], what + " torque j");

@@ -7,7 +7,7 @@
 
 #include "core/rng.hpp"
 #include "engine/test_scene.hpp"
-#include "simulation_snapshot.hpp"
+#include "simulation/simulation_snapshot.hpp"
 
 namespace scree {
 namespace {
@@ -70,7 +70,7 @@ class SnapshotThreads : public ::testing::TestWithParam<int> {};
 TEST_P(SnapshotThreads, ContinuedRunIsBitwiseTheUninterruptedOne) {
   omp_set_num_threads(GetParam());
   Simulation original = make_pile();
-  original.run_until(0.15);  // the pile has landed: many touching contacts with history
+  original.run_until(0.15);                              // the pile has landed: many touching contacts with history
   original.set_wall_velocity(2, Vec3(-0.05, 0.0, 0.0));  // a side wall pushes in
   ArchiveWriter out;
   write_snapshot(out, original.snapshot());
@@ -110,7 +110,8 @@ TEST(Snapshot, ForeignWallsAreRefused) {
   Simulation sim = make_pile();
   std::vector<Wall> fewer = open_box(0.1);
   fewer.pop_back();
-  EXPECT_THROW(Simulation(settings(), {Material{"rock", 5e7, 0.25}}, interactions(), sim.snapshot(), fewer), InvalidInput);
+  EXPECT_THROW(Simulation(settings(), {Material{"rock", 5e7, 0.25}}, interactions(), sim.snapshot(), fewer),
+               InvalidInput);
 }
 
 }  // namespace

@@ -30,13 +30,13 @@ TEST(Energy, ElasticFrictionlessParticlesInClosedBoxConserveEnergy) {
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 5; ++j)
       for (int k = 0; k < 2; ++k)
-        store.add(test::sphere(Vec3(0.01 + 0.02 * i, 0.01 + 0.02 * j, 0.02 + 0.04 * k), rng.uniform(0.004, 0.008),
-                               2650, Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))));
+        store.add(test::sphere(Vec3(0.01 + 0.02 * i, 0.01 + 0.02 * j, 0.02 + 0.04 * k), rng.uniform(0.004, 0.008), 2650,
+                               Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))));
   SimulationSettings s;
   s.gravity_m_s2 = Vec3::Zero();
   s.rayleigh_fraction = 0.05;
-  Simulation sim(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.0, 0.0, 1.0}),
-                 std::move(store), closed_box(L));
+  Simulation sim(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.0, 0.0, 1.0}), std::move(store),
+                 closed_box(L));
   auto total = [&] { return sim.diagnostics().kinetic_energy_total_j() + sim.contact_elastic_energy_j(); };
   const double e0 = total();
   std::size_t collisions_seen = 0;
@@ -66,8 +66,8 @@ TEST(History, SurvivesNeighbourListRebuilds) {
     s.skin_m = skin_m;
     s.sort_every_rebuilds = sort_every;
     s.rolling_model = RollingModel::epsd2;
-    Simulation sim(s, {Material{"rock", 1e9, 0.25}}, test::uniform_interactions(1, {0.5, 0.3, 0.5}),
-                   std::move(store), {test::floor_wall()});
+    Simulation sim(s, {Material{"rock", 1e9, 0.25}}, test::uniform_interactions(1, {0.5, 0.3, 0.5}), std::move(store),
+                   {test::floor_wall()});
     sim.run_steps(20000);
     return std::make_pair(sim.particles().position_m()[0], sim.neighbor_rebuilds());
   };
@@ -83,13 +83,15 @@ TEST(History, ContactOpeningClearsHistory) {
   store.add(test::sphere(Vec3(0, 0, 0.0099), 0.01, 2650, Vec3(1.0, 0, -0.5)));
   SimulationSettings s;
   s.gravity_m_s2 = Vec3::Zero();
-  Simulation sim(s, {Material{"rock", 1e9, 0.25}}, test::uniform_interactions(1, {0.5, 0.0, 0.5}),
-                 std::move(store), {test::floor_wall()});
+  Simulation sim(s, {Material{"rock", 1e9, 0.25}}, test::uniform_interactions(1, {0.5, 0.0, 0.5}), std::move(store),
+                 {test::floor_wall()});
   bool touched = false;
   for (int k = 0; k < 100000; ++k) {
     sim.step();
-    if (sim.diagnostics().contacts_moving_wall) touched = true;
-    else if (touched) break;
+    if (sim.diagnostics().contacts_moving_wall)
+      touched = true;
+    else if (touched)
+      break;
   }
   ASSERT_TRUE(touched);
   // The particle bounced off: a new contact would start from zero spring (checked via energy).
@@ -104,15 +106,14 @@ Simulation make_pile(int threads, std::size_t parallel_min_items = 1) {
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 8; ++j)
       for (int k = 0; k < 8; ++k)
-        store.add(test::sphere(Vec3(0.008 + 0.012 * i + rng.uniform(-0.001, 0.001), 0.008 + 0.012 * j,
-                                    0.006 + 0.012 * k),
-                               rng.uniform(0.003, 0.0055), 2650,
-                               Vec3(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 0)));
+        store.add(
+            test::sphere(Vec3(0.008 + 0.012 * i + rng.uniform(-0.001, 0.001), 0.008 + 0.012 * j, 0.006 + 0.012 * k),
+                         rng.uniform(0.003, 0.0055), 2650, Vec3(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 0)));
   SimulationSettings s;
   s.rolling_model = RollingModel::epsd2;
   s.parallel_min_items = parallel_min_items;  // 1: exercise the parallel loops even for this small pile
-  return Simulation(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.5, 0.2, 0.3}),
-                    std::move(store), closed_box(0.1));
+  return Simulation(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.5, 0.2, 0.3}), std::move(store),
+                    closed_box(0.1));
 }
 
 TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
@@ -177,14 +178,16 @@ TEST(BadInput, GivesClearErrorsWithPointers) {
               s.add(test::sphere(Vec3::Zero(), -0.01, 2650));
             }),
             "/particle/radius_m");
-  EXPECT_EQ(first_pointer([&] {
-              Simulation(SimulationSettings{}, rock, test::uniform_interactions(1, {0.5, 0.0, 1.5}), ParticleStore{}, {});
-            }),
-            "/interactions/0/0/restitution");
-  EXPECT_EQ(first_pointer([&] {
-              Simulation(SimulationSettings{}, rock, test::uniform_interactions(1, {0.5, 0.0, 0.0}), ParticleStore{}, {});
-            }),
-            "/interactions/0/0/restitution");
+  EXPECT_EQ(
+      first_pointer([&] {
+        Simulation(SimulationSettings{}, rock, test::uniform_interactions(1, {0.5, 0.0, 1.5}), ParticleStore{}, {});
+      }),
+      "/interactions/0/0/restitution");
+  EXPECT_EQ(
+      first_pointer([&] {
+        Simulation(SimulationSettings{}, rock, test::uniform_interactions(1, {0.5, 0.0, 0.0}), ParticleStore{}, {});
+      }),
+      "/interactions/0/0/restitution");
   EXPECT_EQ(first_pointer([&] {
               Simulation(SimulationSettings{}, {Material{"bad", 1e9, 0.5}}, ok, ParticleStore{}, {});
             }),

@@ -2,12 +2,12 @@
 // Small helpers to set up test scenes: one material, one interaction for every pair.
 #include <vector>
 
-#include "simulation.hpp"
+#include "simulation/simulation.hpp"
 
 namespace scree::test {
 
 inline std::vector<std::vector<InteractionParameters>> uniform_interactions(std::size_t materials,
-                                                                           InteractionParameters p) {
+                                                                            InteractionParameters p) {
   return std::vector<std::vector<InteractionParameters>>(materials, std::vector<InteractionParameters>(materials, p));
 }
 

@@ -94,10 +94,12 @@ void expect_closed_at_junctions(const FlumeSpec& spec) {
   }
 }
 
-TEST(FlumeBuilder, SideWallsCloseConcaveKinksAndTheSlopingGate) { expect_closed_at_junctions(small_flume("continue_slope")); }
+TEST(FlumeBuilder, SideWallsCloseConcaveKinksAndTheSlopingGate) {
+  expect_closed_at_junctions(small_flume("continue_slope"));
+}
 
 TEST(FlumeBuilder, SideWallsCloseConvexKinks) {
-  FlumeSpec spec = small_flume("horizontal");                // horizontal tank -> 40 deg: convex
+  FlumeSpec spec = small_flume("horizontal");               // horizontal tank -> 40 deg: convex
   spec.segments = {{0.3, 20.0}, {0.25, 45.0}, {0.3, 0.0}};  // 20 -> 45 deg: convex, 45 -> 0: concave
   expect_closed_at_junctions(spec);
   const FlumeGeometry g = build_flume(spec, kBase, kWall);

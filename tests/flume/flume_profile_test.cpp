@@ -57,8 +57,16 @@ TEST(FlumeProfile, PointsAboveAndBelowEachPieceMapBack) {
   const struct {
     double x_m;
     int segment;
-  } cases[] = {{-3.95, kTankSegment}, {-3.75, kTankSegment}, {-3.4, 0}, {-2.5, 0}, {-1.6, 0},
-               {-1.4, 1},           {-0.75, 1},            {-0.1, 1}, {0.1, 2},   {2.9, 2}};
+  } cases[] = {{-3.95, kTankSegment},
+               {-3.75, kTankSegment},
+               {-3.4, 0},
+               {-2.5, 0},
+               {-1.6, 0},
+               {-1.4, 1},
+               {-0.75, 1},
+               {-0.1, 1},
+               {0.1, 2},
+               {2.9, 2}};
   for (const auto& c : cases) {
     for (const double h : {0.04, 0.003, -0.02}) {
       const Vec3 q = p.bed_point(c.x_m) + h * p.bed_normal(c.segment) + 0.1 * Vec3::UnitY();
@@ -98,7 +106,8 @@ TEST(FlumeProfile, EndsAreExtended) {
   EXPECT_NEAR(out.x_m, 3.4, 1e-12);
   EXPECT_NEAR(out.height_m, 0.05, 1e-12);
   EXPECT_EQ(out.segment, 2);
-  const Vec3 behind = p.bed_point(-4.0) - 0.1 * p.downstream_direction(kTankSegment) + 0.02 * p.bed_normal(kTankSegment);
+  const Vec3 behind =
+      p.bed_point(-4.0) - 0.1 * p.downstream_direction(kTankSegment) + 0.02 * p.bed_normal(kTankSegment);
   ChannelPoint back = p.to_channel(behind);
   EXPECT_NEAR(back.x_m, -4.1, 1e-12);
   EXPECT_NEAR(back.height_m, 0.02, 1e-12);

@@ -39,8 +39,7 @@ void expect_valid_placement(const FlumeGeometry& g, const std::vector<GeneratedG
     ASSERT_GE((pos[i] - t.origin_m).dot(t.normal), r + t.base_thickness_m) << i;
     for (std::size_t j = i + 1; j < pos.size(); ++j)
       ASSERT_GE((pos[i] - pos[j]).norm(), r + 0.5 * grains[j].diameter_m) << i << " " << j;
-    for (const ParticleInit& b : g.base_particles)
-      ASSERT_GE((pos[i] - b.position_m).norm(), r + b.radius_m) << i;
+    for (const ParticleInit& b : g.base_particles) ASSERT_GE((pos[i] - b.position_m).norm(), r + b.radius_m) << i;
   }
 }
 

@@ -106,15 +106,15 @@ TEST(DepositProfile, MeasurementGridCountsMassOutsideIt) {
   g.add(-0.5, 0.01, 1.0, 0.01, 0);  // upstream of the grid
   g.add(0.1, 0.01, 1.0, 0.01, 0);
   g.add(0.5, 0.01, 1.0, 0.01, 1);
-  g.add(1.5, 0.01, 1.0, 0.01, 1);   // downstream of the grid
+  g.add(1.5, 0.01, 1.0, 0.01, 1);  // downstream of the grid
   const std::vector<double> edges{0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
   const auto p = deposit_profile(g.sample(), std::span<const double>(edges));
   ASSERT_EQ(p.bins(), 5u);
   EXPECT_EQ(p.bin_edges_m, edges);
   EXPECT_DOUBLE_EQ(p.mass_upstream_kg, 1.0);
   EXPECT_DOUBLE_EQ(p.mass_downstream_kg, 1.0);
-  EXPECT_DOUBLE_EQ(p.cumulative_all_percent[0], 50.0);   // upstream grain + the one at 0.1
-  EXPECT_DOUBLE_EQ(p.cumulative_all_percent[4], 75.0);   // the grain at 1.5 is beyond the grid
+  EXPECT_DOUBLE_EQ(p.cumulative_all_percent[0], 50.0);  // upstream grain + the one at 0.1
+  EXPECT_DOUBLE_EQ(p.cumulative_all_percent[4], 75.0);  // the grain at 1.5 is beyond the grid
   EXPECT_DOUBLE_EQ(p.cumulative_species_percent[1][2], 50.0);
 }
 

@@ -100,7 +100,8 @@ TEST(ResultDocument, KeysClientsRelyOn) {
   EXPECT_EQ(doc["runout"]["isolated_grains"], 1);
   const auto n = doc["deposit"]["mass_kg"]["all"].size();
   EXPECT_EQ(doc["deposit"]["bin_edges_m"].size(), n + 1);
-  for (const char* key : {"all", "large", "small", "unused"}) EXPECT_EQ(doc["deposit"]["mass_kg"][key].size(), n) << key;
+  for (const char* key : {"all", "large", "small", "unused"})
+    EXPECT_EQ(doc["deposit"]["mass_kg"][key].size(), n) << key;
   for (const char* key : {"all", "large", "small"}) {
     EXPECT_EQ(doc["deposit"]["cumulative_percent"][key].size(), n) << key;
     EXPECT_EQ(doc["deposit"]["cumulative_percent"][key].back(), 100.0) << key;

@@ -64,7 +64,7 @@ TEST(Runout, FrontIgnoresAnIsolatedGrainBeyondAGap) {
 
 TEST(Runout, GapWithinTheToleranceStaysConnected) {
   auto g = uniform_line(100, 0.003, 1);  // spacing 1 cm, tolerance 1.2 cm
-  g.add(1.05, 0.003, 0.01, 0.003);  // 5.5 cm beyond the last grain
+  g.add(1.05, 0.003, 0.01, 0.003);       // 5.5 cm beyond the last grain
   EXPECT_NEAR(*front_position(g.sample()), 0.995, 1e-12);
   EXPECT_NEAR(*front_position(g.sample(), 0.06), 1.05, 1e-12);
   EXPECT_NEAR(*front_position(g.sample(), 0.05), 0.995, 1e-12);

@@ -15,8 +15,8 @@ constexpr double kBinWidthM = 0.5;
 
 // Fills [z_lo, z_hi] of the bin [x0, x0 + w) with n grains of one species, one per height
 // stratum (jittered in height and x), all of mass m. Radius small against the layer.
-void fill_layer(SyntheticGrains& g, Rng& rng, std::uint16_t species, double x0, double z_lo, double z_hi,
-                std::size_t n, double mass_kg, double radius_m) {
+void fill_layer(SyntheticGrains& g, Rng& rng, std::uint16_t species, double x0, double z_lo, double z_hi, std::size_t n,
+                double mass_kg, double radius_m) {
   const double dz = (z_hi - z_lo) / static_cast<double>(n);
   for (std::size_t j = 0; j < n; ++j) {
     const double z = z_lo + (static_cast<double>(j) + rng.uniform(0.25, 0.75)) * dz;

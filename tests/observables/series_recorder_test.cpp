@@ -15,7 +15,7 @@ SyntheticGrains mixed_layer(double shift_m) {
   SyntheticGrains g;
   for (int i = 0; i < 50; ++i) {
     const double x = shift_m + i * 0.01;
-    g.add(x, 0.03, 0.05, 0.02, 0, 1.0);   // large on top
+    g.add(x, 0.03, 0.05, 0.02, 0, 1.0);    // large on top
     g.add(x, 0.005, 0.01, 0.005, 1, 1.0);  // small below
   }
   return g;
@@ -32,9 +32,9 @@ TEST(SeriesRecorder, RecordsEqualLengthColumnsAndStationRows) {
   }
   const Series& s = recorder.series();
   ASSERT_EQ(s.size(), 3u);
-  for (const std::size_t n : {s.kinetic_energy_mean_j.size(), s.coordination_number.size(),
-                              s.coordination_number_all.size(), s.front_x_m.size(),
-                              s.segregation_alpha_mean.size(), s.segregation_alpha_std.size()})
+  for (const std::size_t n :
+       {s.kinetic_energy_mean_j.size(), s.coordination_number.size(), s.coordination_number_all.size(),
+        s.front_x_m.size(), s.segregation_alpha_mean.size(), s.segregation_alpha_std.size()})
     EXPECT_EQ(n, 3u);
   EXPECT_EQ(s.t_s[2], 1.0);
   EXPECT_EQ(s.kinetic_energy_mean_j[1], 2.0);

@@ -30,7 +30,7 @@ TEST(Stations, DepthVelocityAndForceOfAUniformLayer) {
   const double rho_h_kg_m2 = 0.2 / (0.2 * 0.35);
   const double h_m = 0.1;
   ASSERT_TRUE(r.dynamic_force_n_per_m.has_value());
-  EXPECT_NEAR(*r.dynamic_force_n_per_m, rho_h_kg_m2 * 2.0 * 2.0, 1e-9);  // rho u^2 h
+  EXPECT_NEAR(*r.dynamic_force_n_per_m, rho_h_kg_m2 * 2.0 * 2.0, 1e-9);       // rho u^2 h
   EXPECT_NEAR(r.static_force_n_per_m, 0.5 * rho_h_kg_m2 * 9.81 * h_m, 1e-9);  // 1/2 rho g h^2
   ASSERT_TRUE(r.force_n_per_m.has_value());
   EXPECT_NEAR(*r.force_n_per_m, *r.dynamic_force_n_per_m + r.static_force_n_per_m, 1e-12);

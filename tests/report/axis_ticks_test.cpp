@@ -39,7 +39,9 @@ TEST(AxisTicks, LinearLabelsHaveTheDecimalsOfTheStep) {
   EXPECT_NEAR(axis.min, -0.6, 1e-12);
   EXPECT_NEAR(axis.max, 0.4, 1e-12);
   ASSERT_EQ(axis.major.size(), 6u);
-  EXPECT_EQ(axis.major.front().text, "\xE2\x88\x92" "0.6");
+  EXPECT_EQ(axis.major.front().text,
+            "\xE2\x88\x92"
+            "0.6");
   EXPECT_EQ(axis.major.back().text, "0.4");
   bool has_zero = false;
   for (const Tick& t : axis.major) has_zero = has_zero || t.text == "0.0";

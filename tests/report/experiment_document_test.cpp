@@ -6,11 +6,12 @@ namespace scree::report {
 namespace {
 
 nlohmann::json measured() {
-  return {{"name", "exp"},
-          {"lab", "lab"},
-          {"species", {{{"name", "large"}, {"mass_kg", 20.0}}, {{"name", "small"}, {"mass_kg", 40.0}}}},
-          {"deposit", {{"x_m", {0.0, 0.2}}, {"cumulative_percent", {{"all", {10.0, nullptr}}, {"large", {0.0, 50.0}}}}}},
-          {"runout_m", 1.25}};
+  return {
+      {"name", "exp"},
+      {"lab", "lab"},
+      {"species", {{{"name", "large"}, {"mass_kg", 20.0}}, {{"name", "small"}, {"mass_kg", 40.0}}}},
+      {"deposit", {{"x_m", {0.0, 0.2}}, {"cumulative_percent", {{"all", {10.0, nullptr}}, {"large", {0.0, 50.0}}}}}},
+      {"runout_m", 1.25}};
 }
 
 TEST(ExperimentDocument, ParsesOneOrMany) {

@@ -68,8 +68,10 @@ TEST(PaperFigures, IsolatedGrainsAreDashed) {
   // The solid part ends at the first point at or beyond the front (x = 1.0), where the dashed part starts.
   const svg::Series& solid = figure.panels[0].series[0];
   std::size_t last_solid = 0, first_dashed = 0;
-  for (std::size_t i = 0; i < solid.y.size(); ++i) if (solid.y[i]) last_solid = i;
-  for (std::size_t i = dashed.y.size(); i-- > 0;) if (dashed.y[i]) first_dashed = i;
+  for (std::size_t i = 0; i < solid.y.size(); ++i)
+    if (solid.y[i]) last_solid = i;
+  for (std::size_t i = dashed.y.size(); i-- > 0;)
+    if (dashed.y[i]) first_dashed = i;
   EXPECT_EQ(last_solid, first_dashed);
   EXPECT_NEAR(solid.x[last_solid], 1.0, 1e-9);
 }
@@ -111,13 +113,15 @@ TEST(PaperFigures, NoMixtureGivesAnEmptySegregationPanel) {
 }
 
 TEST(PaperReport, MarkdownHasTablesAndFigures) {
-  const PaperReport report =
-      make_paper_report("Synthetic", make_cases(test::documents(test::paper_like_cases()), {"a.json", "b.json", "c.json", "d.json"}), {measured_33()});
+  const PaperReport report = make_paper_report(
+      "Synthetic", make_cases(test::documents(test::paper_like_cases()), {"a.json", "b.json", "c.json", "d.json"}),
+      {measured_33()});
   const std::string md = paper_report_markdown(report);
   EXPECT_EQ(md.rfind("# Synthetic\n", 0), 0u);
   EXPECT_NE(md.find("5 of 5 findings hold."), std::string::npos);
   EXPECT_EQ(count(md, "| **holds** |"), 5u);
-  EXPECT_NE(md.find("| phi-100 (Φ_L = 100 %) | 100 | 2.600 | 2.500 | 2.700 | 0 | 0.000 | – |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| phi-100 (Φ_L = 100 %) | 100 | 2.600 | 2.500 | 2.700 | 0 | 0.000 | – |"), std::string::npos)
+      << md;
   for (const NamedFigure& f : report.figures) EXPECT_NE(md.find("](" + f.file_stem + ".svg)"), std::string::npos);
   EXPECT_NE(md.find("flume 33 %, Φ_L = 33.3 %, 3 positions, runout 1.300 m"), std::string::npos);
   EXPECT_EQ(md.find("_{"), std::string::npos);  // rich text markup stays in the SVGs

@@ -20,7 +20,8 @@ TEST(PaperFindings, AllHoldOnPaperLikeCases) {
     EXPECT_FALSE(f.detail.empty());
   }
   EXPECT_EQ(findings[0].id, "runout_grows_with_phi");
-  EXPECT_NE(findings[0].detail.find("Φ_L = 0 %: 1.000 m → Φ_L = 33.3 %: 1.400 m"), std::string::npos) << findings[0].detail;
+  EXPECT_NE(findings[0].detail.find("Φ_L = 0 %: 1.000 m → Φ_L = 33.3 %: 1.400 m"), std::string::npos)
+      << findings[0].detail;
   // Early energy: 1.0 J against the highest other, 0.02 J: ratio 50.
   EXPECT_NE(findings[2].detail.find("= 50.0"), std::string::npos) << findings[2].detail;
   EXPECT_NE(findings[2].detail.find("mean over t < 2.00 s"), std::string::npos);

@@ -22,7 +22,8 @@ std::string series_group(const std::string& svg, std::size_t index) {
   const std::string open = "<g class=\"series\" data-index=\"" + std::to_string(index) + "\">";
   const std::size_t start = svg.find(open);
   if (start == std::string::npos) return {};
-  // series groups hold one nested <g> (the clipped lines): the group ends at the second "</g>" after the nested one closes
+  // series groups hold one nested <g> (the clipped lines): the group ends at the second "</g>" after the nested one
+  // closes
   std::size_t depth = 0, at = start;
   while (at < svg.size()) {
     const std::size_t next_open = svg.find("<g", at + 1), next_close = svg.find("</g>", at + 1);
@@ -44,7 +45,7 @@ std::vector<std::size_t> polyline_sizes(const std::string& text) {
   std::vector<std::size_t> sizes;
   const std::regex polyline("<polyline points=\"([^\"]*)\"");
   for (auto it = std::sregex_iterator(text.begin(), text.end(), polyline); it != std::sregex_iterator(); ++it)
-    sizes.push_back(count((*it)[1].str(), ",") );
+    sizes.push_back(count((*it)[1].str(), ","));
   return sizes;
 }
 
@@ -135,8 +136,15 @@ TEST(SvgPlot, LogAxisTicksArePowersOfTen) {
   std::vector<std::string> exponents;
   for (auto it = std::sregex_iterator(svg.begin(), svg.end(), tick); it != std::sregex_iterator(); ++it)
     exponents.push_back((*it)[1].str());
-  EXPECT_EQ(exponents, (std::vector<std::string>{"\xE2\x88\x92" "4", "\xE2\x88\x92" "3", "\xE2\x88\x92" "2",
-                                                 "\xE2\x88\x92" "1", "0"}));
+  EXPECT_EQ(exponents, (std::vector<std::string>{"\xE2\x88\x92"
+                                                 "4",
+                                                 "\xE2\x88\x92"
+                                                 "3",
+                                                 "\xE2\x88\x92"
+                                                 "2",
+                                                 "\xE2\x88\x92"
+                                                 "1",
+                                                 "0"}));
   // Values <= 0 cannot be drawn on a log axis: only the three positive points form the line.
   EXPECT_EQ(polyline_sizes(series_group(svg, 0)), std::vector<std::size_t>{3});
 }

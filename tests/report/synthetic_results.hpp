@@ -18,7 +18,7 @@ struct SyntheticCase {
   std::optional<double> x95_m;
   double early_energy_j = 0.01;  // ⟨E_k⟩ for t < 2 s; 1000× less afterwards (J)
   double z_start = 5.0, z_min = 0.3, z_end = 3.0;
-  double alpha_start = 0.55, alpha_end = 0.9;  // mixtures only
+  double alpha_start = 0.55, alpha_end = 0.9;   // mixtures only
   double x50_large_m = 1.5, x50_small_m = 0.8;  // centres of the species' deposits (m)
 };
 
@@ -47,8 +47,10 @@ inline nlohmann::json synthetic_result(const SyntheticCase& c) {
     t.push_back(t_s);
     ek.push_back(t_s < 2.0 ? c.early_energy_j : c.early_energy_j * 1e-3);
     double zi = c.z_min;
-    if (t_s < 1.0) zi = c.z_start + (c.z_min - c.z_start) * t_s;
-    else if (t_s > 2.5) zi = c.z_min + (c.z_end - c.z_min) * (t_s - 2.5) / 1.5;
+    if (t_s < 1.0)
+      zi = c.z_start + (c.z_min - c.z_start) * t_s;
+    else if (t_s > 2.5)
+      zi = c.z_min + (c.z_end - c.z_min) * (t_s - 2.5) / 1.5;
     z.push_back(zi);
     z_all.push_back(zi + 1.0);
     front.push_back(t_s - 1.0);
@@ -82,20 +84,36 @@ inline nlohmann::json synthetic_result(const SyntheticCase& c) {
                  {"isolated_grains", 0},
                  {"isolated_mass_kg", 0.0},
                  {"gap_tolerance_m", 0.1}};
-  json segregation = mixture ? json{{"alpha_mean", c.alpha_end}, {"alpha_std", 0.05}, {"bin_count", 3}, {"bins", json::array()}}
-                             : json(nullptr);
+  json segregation =
+      mixture ? json{{"alpha_mean", c.alpha_end}, {"alpha_std", 0.05}, {"bin_count", 3}, {"bins", json::array()}}
+              : json(nullptr);
   return {
       {"version", "test"},
       {"seed", 1},
       {"species", names},
       {"runout", runout},
-      {"deposit", {{"bin_edges_m", edges}, {"mass_kg", {{"all", json::array()}}}, {"cumulative_percent", cumulative},
-                   {"mass_upstream_kg", 0.0}, {"mass_downstream_kg", 0.0}}},
+      {"deposit",
+       {{"bin_edges_m", edges},
+        {"mass_kg", {{"all", json::array()}}},
+        {"cumulative_percent", cumulative},
+        {"mass_upstream_kg", 0.0},
+        {"mass_downstream_kg", 0.0}}},
       {"segregation", segregation},
-      {"series", {{"t_s", t}, {"kinetic_energy_mean_j", ek}, {"coordination_number", z}, {"coordination_number_all", z_all},
-                  {"front_x_m", front}, {"segregation_alpha_mean", alpha}, {"segregation_alpha_std", alpha_std}}},
+      {"series",
+       {{"t_s", t},
+        {"kinetic_energy_mean_j", ek},
+        {"coordination_number", z},
+        {"coordination_number_all", z_all},
+        {"front_x_m", front},
+        {"segregation_alpha_mean", alpha},
+        {"segregation_alpha_std", alpha_std}}},
       {"stations", json::array()},
-      {"stats", {{"particles_moving", 100}, {"particles_lost", 0}, {"ended_by", "at_rest"}, {"simulated_time_s", 4.0}, {"wall_s", 1.0}}},
+      {"stats",
+       {{"particles_moving", 100},
+        {"particles_lost", 0},
+        {"ended_by", "at_rest"},
+        {"simulated_time_s", 4.0},
+        {"wall_s", 1.0}}},
       {"spec", {{"name", c.name}, {"species", species}}},
   };
 }

@@ -71,12 +71,15 @@ inline XmlCheck check_xml(std::string_view text) {
     }
     if (j >= text.size()) return fail("unterminated tag <" + name);
     if (closing) {
-      if (open.empty() || open.back() != name) return fail("</" + name + "> does not close <" + (open.empty() ? "" : open.back()) + ">");
+      if (open.empty() || open.back() != name)
+        return fail("</" + name + "> does not close <" + (open.empty() ? "" : open.back()) + ">");
       open.pop_back();
     } else {
       ++check.elements;
-      if (check.root.empty()) check.root = name;
-      else if (open.empty()) return fail("second root element <" + name + ">");
+      if (check.root.empty())
+        check.root = name;
+      else if (open.empty())
+        return fail("second root element <" + name + ">");
       if (!self_closing) open.push_back(name);
     }
     i = j + 1;

@@ -83,7 +83,8 @@ TEST_F(ReposeCli, BadInputExitsTwoAndNamesEveryBadField) {
   const fs::path job = write("bad.json", R"({"scenario": "repose", "flume": {},
       "species": [{"name": "s", "mass_kg": 1, "diameter_min_m": 0.01, "diameter_max_m": 0.02}],
       "repose": {"cylinder_diameter_m": 0.03, "cylinder_sides": 4, "fit": {"sectors": 0}}})");
-  for (const std::string& cmd : {"validate " + job.string(), "run " + job.string() + " --out " + (dir_ / "r.json").string()}) {
+  for (const std::string& cmd :
+       {"validate " + job.string(), "run " + job.string() + " --out " + (dir_ / "r.json").string()}) {
     const Outcome o = run(cmd);
     EXPECT_EQ(o.exit_code, 2) << o.output;
     for (const char* pointer : {"/repose/cylinder_sides", "/repose/fit/sectors", "/flume"})

@@ -67,8 +67,7 @@ TEST(ReposeScene, ThePlatesSpheresArePackedInsideThePlate) {
     EXPECT_EQ(lattice[i].material, 2);
     EXPECT_LE(std::hypot(x.x(), x.y()) + 0.005, 0.15 + 1e-12);
     EXPECT_DOUBLE_EQ(x.z(), 0.005);
-    for (std::size_t j = i + 1; j < lattice.size(); ++j)
-      EXPECT_GE((x - lattice[j].position_m).norm(), 0.01 - 1e-12);
+    for (std::size_t j = i + 1; j < lattice.size(); ++j) EXPECT_GE((x - lattice[j].position_m).norm(), 0.01 - 1e-12);
   }
 }
 
@@ -77,8 +76,8 @@ TEST(ReposeScene, AFlatPlateIsOneWallOfThePlatesMaterial) {
   EXPECT_EQ(scene.simulation.particles().fixed_count(), 0u);
   EXPECT_EQ(scene.geometry.plate_surface_m, 0.0);
   ASSERT_EQ(scene.simulation.walls().size(), 25u);
-  EXPECT_EQ(scene.simulation.walls()[0].material(), 1);  // species_count: the plate
-  EXPECT_EQ(scene.simulation.walls()[1].material(), 2);  // species_count + 1: the cylinder
+  EXPECT_EQ(scene.simulation.walls()[0].material(), 1);                 // species_count: the plate
+  EXPECT_EQ(scene.simulation.walls()[1].material(), 2);                 // species_count + 1: the cylinder
   EXPECT_NEAR(scene.simulation.walls()[0].aabb_max().x(), 0.2, 1e-12);  // 4 x the cylinder
 }
 

@@ -119,9 +119,9 @@ TEST(ReposeSpec, EveryProblemIsReportedAtOnce) {
   const ParseResult result = parse_job_spec(doc);
   std::vector<std::string> pointers;
   for (const FieldError& e : result.errors) pointers.push_back(e.pointer);
-  EXPECT_EQ(pointers, (std::vector<std::string>{"/species/0/mass_kg", "/repose/cylinder_sides",
-                                                "/repose/lift_speed_m_s", "/repose/base/kind",
-                                                "/repose/fit/flank_high_fraction", "/flume"}))
+  EXPECT_EQ(pointers,
+            (std::vector<std::string>{"/species/0/mass_kg", "/repose/cylinder_sides", "/repose/lift_speed_m_s",
+                                      "/repose/base/kind", "/repose/fit/flank_high_fraction", "/flume"}))
       << format_field_errors(result.errors);
 }
 

@@ -70,8 +70,8 @@ TEST(FlumeRun, MassIsConservedAndCurvesAreWellFormed) {
   const auto& s = j["series"];
   ASSERT_GE(s["t_s"].size(), 2u);
   EXPECT_EQ(s["t_s"][0].get<double>(), 0.0);
-  for (const char* key : {"kinetic_energy_mean_j", "coordination_number", "front_x_m", "segregation_alpha_mean",
-                          "segregation_alpha_std"})
+  for (const char* key :
+       {"kinetic_energy_mean_j", "coordination_number", "front_x_m", "segregation_alpha_mean", "segregation_alpha_std"})
     EXPECT_EQ(s[key].size(), s["t_s"].size()) << key;
   // The settled tank is a dense packing; it loosens as it flows.
   EXPECT_GT(s["coordination_number_all"][0].get<double>(), 2.5);

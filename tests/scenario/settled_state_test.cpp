@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <cstdio>
 #include <filesystem>
+#include <tuple>
 
 #include "scenario/run_flume_job.hpp"
 #include "scenario/settled_state.hpp"

@@ -85,7 +85,8 @@ TEST(AdmissionPerKey, AKeysQueuedAndRunningJobsShareOneLimit) {
   TempDir dir;
   std::ofstream(dir.path() / "keys") << sha256_hex("a") << " submit lab-a\n" << sha256_hex("b") << " submit lab-b\n";
   // Each 30 s tiny job is estimated at about 0.007 CPU-hours: one fits in 0.01, two do not.
-  ServerProcess server{{dir.path() / "key.db", 1,
+  ServerProcess server{{dir.path() / "key.db",
+                        1,
                         {"--sim", sleeping_sim(dir), "--api-keys", (dir.path() / "keys").string(),
                          "--max-key-cpu-hours", "0.01", "--kill-grace-s", "0.1"}}};
   const int port = server.port();
@@ -105,9 +106,10 @@ TEST(AdmissionPerKey, AKeysQueuedAndRunningJobsShareOneLimit) {
 
 TEST(RunLimits, ARunPastItsWallClockLimitFailsAndSaysSo) {
   TempDir dir;
-  ServerProcess server{{dir.path() / "wall.db", 1,
-                        {"--sim", sleeping_sim(dir), "--job-wall-floor-s", "1", "--job-wall-factor", "0",
-                         "--kill-grace-s", "0.2"}}};
+  ServerProcess server{
+      {dir.path() / "wall.db",
+       1,
+       {"--sim", sleeping_sim(dir), "--job-wall-floor-s", "1", "--job-wall-factor", "0", "--kill-grace-s", "0.2"}}};
   const auto id = post_json(server.port(), "/v1/jobs", tiny_spec("slow", {}, 30.0)).json()["id"].get<long long>();
   const nlohmann::json job = wait_for_status(server.port(), id, {"failed", "succeeded", "cancelled"}, 20.0);
   EXPECT_EQ(job["status"], "failed") << job.dump();
@@ -118,8 +120,8 @@ TEST(RunLimits, ARunThatOutgrowsItsMemoryLimitFailsAndSaysSo) {
   if (!kAddressSpaceLimitUsable) GTEST_SKIP() << "a sanitizer build runs without the address-space limit";
   TempDir dir;
   // The real engine, limited to 100 MiB of address space; a base of 1 mm spheres needs ~300 MiB.
-  ServerProcess server{{dir.path() / "memory.db", 1,
-                        {"--job-memory-floor-bytes", "104857600", "--job-memory-factor", "0"}}};
+  ServerProcess server{
+      {dir.path() / "memory.db", 1, {"--job-memory-floor-bytes", "104857600", "--job-memory-factor", "0"}}};
   auto spec = tiny_spec("fine-base", {}, 0.05);
   spec["flume"]["base"]["diameter_m"] = 0.001;
   const HttpReply r = post_json(server.port(), "/v1/jobs", spec);

@@ -5,7 +5,8 @@ namespace scree::server::test {
 InProcessApi::InProcessApi(ApiKeys keys) : dir_("scree-api"), keys_(std::move(keys)) {
   store_ = std::make_unique<Store>((dir_.path() / "api.db").string());
   pool_ = std::make_unique<WorkerPool>(*store_, executor_, metrics_, log_, WorkerPoolOptions{0, 1, 1, 1.0, 1.0, {}});
-  ctx_ = std::make_unique<ApiContext>(ApiContext{*store_, *pool_, metrics_, log_, keys_, false, "{}", "{}", "test", nullptr, {}, nullptr});
+  ctx_ = std::make_unique<ApiContext>(
+      ApiContext{*store_, *pool_, metrics_, log_, keys_, false, "{}", "{}", "test", nullptr, {}, nullptr});
   router_ = std::make_unique<Router>(make_router(*ctx_));
 }
 

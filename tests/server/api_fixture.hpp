@@ -24,8 +24,7 @@ class InProcessApi {
   explicit InProcessApi(ApiKeys keys = {});
   // Routes a request as the HTTP server does (path and query already split and decoded).
   Response call(const std::string& method, const std::string& path, const std::string& body = "",
-                std::map<std::string, std::string> headers = {},
-                std::multimap<std::string, std::string> query = {});
+                std::map<std::string, std::string> headers = {}, std::multimap<std::string, std::string> query = {});
   Store& store() { return *store_; }
 
  private:

@@ -21,7 +21,7 @@ constexpr std::uint64_t kSeed = 20261217;
 
 // Byte sequences that are not UTF-8: a lone continuation byte, a truncated sequence, an overlong
 // '/', a UTF-16 surrogate, a code point above U+10FFFF, bytes never used in UTF-8.
-const std::vector<std::string> kInvalidUtf8 = {"\x80", "\xc3", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80",
+const std::vector<std::string> kInvalidUtf8 = {"\x80",     "\xc3", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80",
                                                "\xfe\xff", "\xff", "a\xe2\x82"};
 
 class Inputs {
@@ -38,7 +38,8 @@ class Inputs {
   std::string body_from(const nlohmann::json& valid) {
     std::string text = valid.dump();
     switch (pick(6)) {
-      case 0: return random_bytes(600);
+      case 0:
+        return random_bytes(600);
       case 1: {  // raw invalid UTF-8 just after an opening quote: inside a key or a string value
         for (int n = 1 + static_cast<int>(pick(3)); n > 0; --n) {
           const auto at = text.find('"', pick(text.size()));
@@ -46,7 +47,8 @@ class Inputs {
         }
         return text;
       }
-      case 2: return text.substr(0, pick(text.size())) + kInvalidUtf8[pick(kInvalidUtf8.size())];
+      case 2:
+        return text.substr(0, pick(text.size())) + kInvalidUtf8[pick(kInvalidUtf8.size())];
       case 3: {
         for (int n = 1 + static_cast<int>(pick(5)); n > 0; --n) text[pick(text.size())] = static_cast<char>(pick(256));
         return text;
@@ -56,7 +58,8 @@ class Inputs {
         replace_a_leaf(doc);
         return doc.dump();
       }
-      default: return odd_document();
+      default:
+        return odd_document();
     }
   }
   std::string odd_bytes() {
@@ -74,18 +77,32 @@ class Inputs {
       std::advance(it, static_cast<long>(pick(at->size())));
       at = &*it;
     }
-    const nlohmann::json replacements[] = {nullptr, true, -1, 0, 1e308, -1e-308, 4294967297LL, "",
-                                           std::string(3000, 'x'), nlohmann::json::array(), nlohmann::json::object(),
+    const nlohmann::json replacements[] = {nullptr,
+                                           true,
+                                           -1,
+                                           0,
+                                           1e308,
+                                           -1e-308,
+                                           4294967297LL,
+                                           "",
+                                           std::string(3000, 'x'),
+                                           nlohmann::json::array(),
+                                           nlohmann::json::object(),
                                            nlohmann::json::array({nullptr, "x", 2})};
     *at = replacements[pick(std::size(replacements))];
   }
   std::string odd_document() {
     switch (pick(5)) {
-      case 0: return std::string(20000, '[') + std::string(20000, ']');  // deep nesting
-      case 1: return "{\"name\": 1e999}";
-      case 2: return "\xef\xbb\xbf{}";  // a byte-order mark
-      case 3: return "{\"a\":1,\"a\":2}";
-      default: return "\"\\ud800\"";  // an escaped lone surrogate
+      case 0:
+        return std::string(20000, '[') + std::string(20000, ']');  // deep nesting
+      case 1:
+        return "{\"name\": 1e999}";
+      case 2:
+        return "\xef\xbb\xbf{}";  // a byte-order mark
+      case 3:
+        return "{\"a\":1,\"a\":2}";
+      default:
+        return "\"\\ud800\"";  // an escaped lone surrogate
     }
   }
   std::mt19937_64 rng_;
@@ -116,7 +133,8 @@ void expect_client_error(const Response& r, const std::string& what) {
 std::string printable(const std::string& bytes) {
   std::string out;
   for (unsigned char c : bytes) {
-    if (c >= 0x20 && c < 0x7f) out += static_cast<char>(c);
+    if (c >= 0x20 && c < 0x7f)
+      out += static_cast<char>(c);
     else {
       char hex[5];
       std::snprintf(hex, sizeof hex, "\\x%02x", c);
@@ -165,8 +183,8 @@ TEST(BadInput, OddBytesInQueriesAndPathsAnswer4xx) {
       {"/v1/calibrations", {"status", "experiment_id", "cursor", "limit", "owner"}},
       {"/v1/jobs/1/result/deposit", {"format"}},
   };
-  const std::vector<std::string> paths = {"/v1/jobs/", "/v1/experiments/", "/v1/calibrations/", "/v1/jobs/1/compare/",
-                                          "/v1/calibrations/1/", "/"};
+  const std::vector<std::string> paths = {"/v1/jobs/",           "/v1/experiments/",    "/v1/calibrations/",
+                                          "/v1/jobs/1/compare/", "/v1/calibrations/1/", "/"};
   Inputs in(kSeed + 1);
   for (int round = 0; round < 400; ++round) {
     for (const auto& [path, names] : queries) {
@@ -214,8 +232,10 @@ TEST(BadInput, ThroughTheHttpParserToo) {
   for (int round = 0; round < 150; ++round) {
     for (const std::string& target : targets) {
       const std::string body = in.body_from(::scree::test::reduced_flume_spec());
-      const std::string request = "POST " + target + " HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                                  "Connection: close\r\nContent-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+      const std::string request = "POST " + target +
+                                  " HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                                  "Connection: close\r\nContent-Length: " +
+                                  std::to_string(body.size()) + "\r\n\r\n" + body;
       const int status = raw_request(server.port(), request);
       ASSERT_GE(status, 200) << "no answer to POST " << target << " " << printable(body);
       ASSERT_LT(status, 500) << "POST " << target << " " << printable(body);
@@ -230,7 +250,8 @@ TEST(BadInput, ThroughTheHttpParserToo) {
     for (const std::string& target : {"/v1/jobs?name=" + escaped + "&status=" + escaped, "/v1/jobs/" + escaped,
                                       "/v1/runout?species=" + escaped + "&min_fraction=" + escaped,
                                       "/v1/jobs?" + in.odd_bytes(), "/v1/experiments/" + in.odd_bytes()}) {
-      const int status = raw_request(server.port(), "GET " + target + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+      const int status =
+          raw_request(server.port(), "GET " + target + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
       ASSERT_LT(status, 500) << "GET " << printable(target);
     }
   }

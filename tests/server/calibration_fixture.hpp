@@ -56,13 +56,14 @@ inline long long measured_experiment(int port) {
     grains.push_back(std::clamp(deposit["cumulative_percent"]["grains"][i - 1].get<double>(), 0.0, 100.0));
   }
   const nlohmann::json base = reduced_flume_spec();
-  const nlohmann::json experiment = {{"name", "reduced flume, hidden rolling resistance"},
-                                     {"lab", "test"},
-                                     {"date", "2026-12-15"},
-                                     {"flume", base["flume"]},
-                                     {"species", base["species"]},
-                                     {"deposit", {{"x_m", x}, {"cumulative_percent", {{"all", all}, {"grains", grains}}}}},
-                                     {"runout_m", result["runout"]["front_x_m"]}};
+  const nlohmann::json experiment = {
+      {"name", "reduced flume, hidden rolling resistance"},
+      {"lab", "test"},
+      {"date", "2026-12-15"},
+      {"flume", base["flume"]},
+      {"species", base["species"]},
+      {"deposit", {{"x_m", x}, {"cumulative_percent", {{"all", all}, {"grains", grains}}}}},
+      {"runout_m", result["runout"]["front_x_m"]}};
   const HttpReply r = post_json(port, "/v1/experiments", experiment);
   if (r.status != 201) throw std::runtime_error("experiment: " + r.body);
   return r.json()["id"].get<long long>();

@@ -28,7 +28,10 @@ class CalibrationErrors : public ::testing::Test {
   }
   int port() const { return server_->port(); }
   nlohmann::json request() const {
-    return {{"experiment_id", experiment_id_}, {"base", tiny_spec("base")}, {"candidates", {"rolling_resistance"}}, {"seeds", 2}};
+    return {{"experiment_id", experiment_id_},
+            {"base", tiny_spec("base")},
+            {"candidates", {"rolling_resistance"}},
+            {"seeds", 2}};
   }
   // The request must fail with 422 and the pointer; nothing may be stored.
   void expect_rejected(const nlohmann::json& body, const std::string& pointer, const std::string& text = "") {
@@ -126,7 +129,8 @@ TEST_F(CalibrationErrors, IdempotencyKeyReplaysAndRefusesAnotherBody) {
   EXPECT_EQ(post_json(port(), "/v1/calibrations", other, {{"Idempotency-Key", "cal-a"}}).status, 422);
   EXPECT_EQ(http(port(), "GET", "/v1/calibrations").json()["items"].size(), 1u);
   // Cancel it (queued or running) so the server has nothing left to do.
-  const HttpReply cancel = http(port(), "POST", "/v1/calibrations/" + std::to_string(first.json()["id"].get<long long>()) + ":cancel");
+  const HttpReply cancel =
+      http(port(), "POST", "/v1/calibrations/" + std::to_string(first.json()["id"].get<long long>()) + ":cancel");
   EXPECT_TRUE(cancel.status == 200 || cancel.status == 202) << cancel.body;
 }
 

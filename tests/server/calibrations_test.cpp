@@ -49,15 +49,16 @@ TEST(CalibrationsApi, EndToEndThenAnIdenticalSecondCalibrationRunsNothingNew) {
   const nlohmann::json done = wait_for_calibration(port, id, kFinal);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   ASSERT_EQ(done["status"], "succeeded") << done.dump();
-  std::cout << "calibration " << id << ": " << done["progress"].dump() << ", verdict " << done["verdict"].dump()
-            << ", " << wall_s << " s wall\n";
+  std::cout << "calibration " << id << ": " << done["progress"].dump() << ", verdict " << done["verdict"].dump() << ", "
+            << wall_s << " s wall\n";
 
   // The resource: progress complete, a verdict summary; the jobs are the simulations.
   const nlohmann::json& p = done["progress"];
   EXPECT_EQ(p["stage"], "done");
   EXPECT_GT(p["simulations_total"].get<long long>(), 0);
   EXPECT_EQ(p["simulations_done"], p["simulations_total"]);
-  EXPECT_EQ(p["jobs_submitted"].get<long long>() + p["cache_hits"].get<long long>(), p["simulations_total"].get<long long>());
+  EXPECT_EQ(p["jobs_submitted"].get<long long>() + p["cache_hits"].get<long long>(),
+            p["simulations_total"].get<long long>());
   ASSERT_TRUE(done["verdict"].is_object());
   EXPECT_TRUE(kVerdicts.contains(done["verdict"]["kind"].get<std::string>())) << done["verdict"].dump();
   // Operators see it in /metrics.
@@ -122,7 +123,8 @@ TEST(CalibrationsApi, CancelStopsTheCalibrationAndItsJobs) {
   const int port = server.port();
   const long long experiment = measured_experiment(port);
   // Longer runs, so that the cancel lands while jobs run.
-  const long long id = post_json(port, "/v1/calibrations", small_request(experiment, 3.0)).json()["id"].get<long long>();
+  const long long id =
+      post_json(port, "/v1/calibrations", small_request(experiment, 3.0)).json()["id"].get<long long>();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   nlohmann::json running;
   do {

@@ -38,7 +38,8 @@ TEST(Compare, ShiftedStepGivesTheShiftAsWasserstein) {
 
 TEST(Compare, ResultAgainstExperimentUsesRightEdgesAndRunout) {
   const nlohmann::json result = {
-      {"deposit", {{"bin_edges_m", {0.0, 0.1, 0.2}}, {"cumulative_percent", {{"all", {50.0, 100.0}}, {"large", {0.0, 100.0}}}}}},
+      {"deposit",
+       {{"bin_edges_m", {0.0, 0.1, 0.2}}, {"cumulative_percent", {{"all", {50.0, 100.0}}, {"large", {0.0, 100.0}}}}}},
       {"runout", {{"front_x_m", 0.25}}}};
   const nlohmann::json experiment = {
       {"deposit", {{"x_m", {0.1, 0.2}}, {"cumulative_percent", {{"all", {50.0, 100.0}}, {"large", {20.0, 100.0}}}}}},

@@ -76,10 +76,9 @@ void submit_until_gone(int port, Ledger& ledger, int new_keys, const nlohmann::j
     }
     try {
       const bool is_calibration = key.rfind("cal-", 0) == 0;
-      const HttpReply r = is_calibration
-                              ? post_json(port, "/v1/calibrations", calibration, {{"Idempotency-Key", key}})
-                              : post_json(port, "/v1/jobs", tiny_spec("crash-" + key, {"crash"}, 0.2),
-                                          {{"Idempotency-Key", key}});
+      const HttpReply r = is_calibration ? post_json(port, "/v1/calibrations", calibration, {{"Idempotency-Key", key}})
+                                         : post_json(port, "/v1/jobs", tiny_spec("crash-" + key, {"crash"}, 0.2),
+                                                     {{"Idempotency-Key", key}});
       if (r.status == 202) {
         std::lock_guard lock(ledger.mutex);
         ledger.accepted[key] = r.json()["id"].get<long long>();
@@ -113,8 +112,9 @@ void make_old_database(const fs::path& db) {
   migrate(old, 3);
   Transaction tx(old);
   for (int i = 0; i < 50; ++i)
-    old.exec_script("INSERT INTO jobs (name, status, spec, spec_sha256, created_at, updated_at) VALUES "
-                    "('old', 'succeeded', '{}', 'x', '2024-01-01T00:00:00.000Z', '2024-01-01T00:00:00.000Z')");
+    old.exec_script(
+        "INSERT INTO jobs (name, status, spec, spec_sha256, created_at, updated_at) VALUES "
+        "('old', 'succeeded', '{}', 'x', '2024-01-01T00:00:00.000Z', '2024-01-01T00:00:00.000Z')");
   tx.commit();
 }
 

@@ -22,9 +22,13 @@ TEST(Csv, SeriesPutsTimeFirstAndNullsEmpty) {
 }
 
 TEST(Csv, StationsAreLongFormat) {
-  const nlohmann::json st = {{{"x_m", 0.1}, {"t_s", {0.0, 0.1}}, {"depth_m", {0.0, 0.02}},
-                              {"velocity_m_s", {nullptr, 1.5}}, {"force_n_per_m", {nullptr, 3.0}}}};
-  EXPECT_EQ(stations_csv(st), "x_m,t_s,depth_m,velocity_m_s,force_n_per_m\r\n0.1,0.0,0.0,,\r\n0.1,0.1,0.02,1.5,3.0\r\n");
+  const nlohmann::json st = {{{"x_m", 0.1},
+                              {"t_s", {0.0, 0.1}},
+                              {"depth_m", {0.0, 0.02}},
+                              {"velocity_m_s", {nullptr, 1.5}},
+                              {"force_n_per_m", {nullptr, 3.0}}}};
+  EXPECT_EQ(stations_csv(st),
+            "x_m,t_s,depth_m,velocity_m_s,force_n_per_m\r\n0.1,0.0,0.0,,\r\n0.1,0.1,0.02,1.5,3.0\r\n");
 }
 
 TEST(Sha256, MatchesTheFipsExample) {
@@ -34,9 +38,8 @@ TEST(Sha256, MatchesTheFipsExample) {
 
 TEST(ApiKeys, ParsesRolesAndChecksAccess) {
   FieldErrors errors;
-  const std::string text = sha256_hex("reader-secret") + " read lab reader\n# comment\n" +
-                           sha256_hex("submit-secret") + " submit front-end\n" + "nothex submit x\n" +
-                           sha256_hex("x") + " superuser y\n";
+  const std::string text = sha256_hex("reader-secret") + " read lab reader\n# comment\n" + sha256_hex("submit-secret") +
+                           " submit front-end\n" + "nothex submit x\n" + sha256_hex("x") + " superuser y\n";
   const ApiKeys keys = ApiKeys::parse(text, errors);
   EXPECT_EQ(keys.size(), 2u);
   ASSERT_EQ(errors.size(), 2u);
@@ -47,7 +50,7 @@ TEST(ApiKeys, ParsesRolesAndChecksAccess) {
 
   Request req;
   EXPECT_EQ(check_access(req, Access::submit, keys, false)->status, 401);
-  EXPECT_FALSE(check_access(req, Access::read, keys, false));       // reads are open by default
+  EXPECT_FALSE(check_access(req, Access::read, keys, false));  // reads are open by default
   EXPECT_EQ(check_access(req, Access::read, keys, true)->status, 401);
   req.headers["authorization"] = "Bearer reader-secret";
   EXPECT_EQ(check_access(req, Access::submit, keys, false)->status, 403);

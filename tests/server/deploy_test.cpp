@@ -53,7 +53,8 @@ TEST(Deploy, OnlineBackupWhileServingRestoresEveryAcceptedJob) {
     ServerProcess server{{db_path, 1}};
     for (int i = 0; i < 5; ++i)
       before.push_back(post_json(server.port(), "/v1/jobs", tiny_spec("b" + std::to_string(i), {}, 30.0))
-                           .json()["id"].get<long long>());
+                           .json()["id"]
+                           .get<long long>());
     ASSERT_EQ(wait_for_status(server.port(), before[0], {"running"})["status"], "running");
     // Writers keep going while the backup runs.
     std::atomic<bool> done{false};
@@ -85,8 +86,10 @@ TEST(Deploy, OnlineBackupWhileServingRestoresEveryAcceptedJob) {
 TEST(Deploy, BackupOfAMissingDatabaseFailsAndWritesNothing) {
   TempDir dir;
   std::string err;
-  EXPECT_EQ(run_server_to_exit({"backup", "--db", (dir.path() / "none.db").string(), "--out",
-                                (dir.path() / "copy.db").string()}, &err), 1);
+  EXPECT_EQ(
+      run_server_to_exit(
+          {"backup", "--db", (dir.path() / "none.db").string(), "--out", (dir.path() / "copy.db").string()}, &err),
+      1);
   EXPECT_NE(err.find("no database"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "copy.db"));
   EXPECT_EQ(run_server_to_exit({"backup", "--db"}, &err), 2);

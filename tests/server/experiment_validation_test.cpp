@@ -21,10 +21,10 @@ TEST(ExperimentValidation, ReportsEveryProblemWithItsPointer) {
   nlohmann::json doc = test::experiment_doc();
   doc.erase("lab");
   doc["date"] = "13/05/2021";
-  doc["deposit"]["x_m"][2] = -1.45;                          // below the previous edge
-  doc["deposit"]["cumulative_percent"]["all"][1] = 120.0;     // over 100 %
-  doc["deposit"]["cumulative_percent"]["medium"] = {1, 2, 3}; // no such species
-  doc["species"][0]["diameter_min_m"] = -0.01;                // the job spec parser's rule
+  doc["deposit"]["x_m"][2] = -1.45;                            // below the previous edge
+  doc["deposit"]["cumulative_percent"]["all"][1] = 120.0;      // over 100 %
+  doc["deposit"]["cumulative_percent"]["medium"] = {1, 2, 3};  // no such species
+  doc["species"][0]["diameter_min_m"] = -0.01;                 // the job spec parser's rule
   doc["surprise"] = true;
   const FieldErrors errors = validate_experiment(doc);
   EXPECT_TRUE(has_pointer(errors, "/lab"));

@@ -24,8 +24,9 @@ TEST(FailingJobs, EngineRejectionIsFailedWithItsMessageAndTheNextJobRuns) {
   EXPECT_EQ(bad_job["status"], "failed");
   ASSERT_TRUE(bad_job["error"].is_string());
   EXPECT_NE(bad_job["error"].get<std::string>().find("time_step_s"), std::string::npos) << bad_job["error"];
-  EXPECT_EQ(http(server.port(), "GET", "/v1/jobs/" + std::to_string(bad.json()["id"].get<long long>()) + "/result").status,
-            409);
+  EXPECT_EQ(
+      http(server.port(), "GET", "/v1/jobs/" + std::to_string(bad.json()["id"].get<long long>()) + "/result").status,
+      409);
   EXPECT_EQ(wait_for_status(server.port(), good.json()["id"].get<long long>(), {"succeeded", "failed"})["status"],
             "succeeded");
 }

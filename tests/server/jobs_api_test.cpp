@@ -47,8 +47,8 @@ TEST_F(JobsApi, SubmitPollResultWithSubResources) {
   EXPECT_TRUE(doc["runout"]["x95_m"].is_number());
   const auto n_bins = doc["deposit"]["bin_edges_m"].size() - 1;
 
-  const HttpReply csv = http(port(), "GET", "/v1/jobs/" + std::to_string(id) + "/result/deposit", "",
-                             {{"Accept", "text/csv"}});
+  const HttpReply csv =
+      http(port(), "GET", "/v1/jobs/" + std::to_string(id) + "/result/deposit", "", {{"Accept", "text/csv"}});
   ASSERT_EQ(csv.status, 200);
   EXPECT_EQ(csv.header("content-type").rfind("text/csv", 0), 0u);
   EXPECT_EQ(csv.body.rfind("x_left_m,x_right_m,mass_all_kg", 0), 0u);
@@ -90,7 +90,8 @@ TEST_F(JobsApi, CancelStopsARunningJobWithinASecond) {
 TEST_F(JobsApi, ListFiltersAndPagesNewestFirst) {
   std::vector<long long> ids;
   for (int i = 0; i < 5; ++i) {
-    const HttpReply r = post_json(port(), "/v1/jobs", tiny_spec(i % 2 ? "odd" : "even", {i < 2 ? "first" : "later"}, 30.0));
+    const HttpReply r =
+        post_json(port(), "/v1/jobs", tiny_spec(i % 2 ? "odd" : "even", {i < 2 ? "first" : "later"}, 30.0));
     ids.push_back(r.json()["id"].get<long long>());
   }
   // Cancel them so the test does not wait for runs; list still sees all five.

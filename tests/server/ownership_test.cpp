@@ -129,8 +129,9 @@ TEST_F(Ownership, RowsFromBeforeOwnersAreTheAdminsToChange) {
     Db old(db.string(), false);
     migrate(old, 3);
     Transaction tx(old);
-    old.exec_script("INSERT INTO jobs (name, status, spec, spec_sha256, created_at, updated_at) "
-                    "VALUES ('old', 'queued', '{}', 'x', '2024-01-01T00:00:00.000Z', '2024-01-01T00:00:00.000Z')");
+    old.exec_script(
+        "INSERT INTO jobs (name, status, spec, spec_sha256, created_at, updated_at) "
+        "VALUES ('old', 'queued', '{}', 'x', '2024-01-01T00:00:00.000Z', '2024-01-01T00:00:00.000Z')");
     id = old.last_insert_rowid();
     tx.commit();
   }

@@ -51,9 +51,7 @@ TEST(StatementCache, TheSameSqlIsPreparedOnceAndNestedUseStillWorks) {
 TEST(ReadPath, ReadsDoNotWaitForTheWriter) {
   scree::test::TempDir dir;
   Store store((dir.path() / "r.db").string());
-  std::thread writer([&] {
-    store.write([](Db&) { std::this_thread::sleep_for(std::chrono::milliseconds(600)); });
-  });
+  std::thread writer([&] { store.write([](Db&) { std::this_thread::sleep_for(std::chrono::milliseconds(600)); }); });
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the writer holds its lock now
   const auto t = Clock::now();
   const auto counts = store.read([](Db& db) { return count_by_status(db, kJobs); });
@@ -110,9 +108,11 @@ TEST(ReadCache, AnswersFromMemoryUntilTheNextWriteAndRevalidatesWithETags) {
 }
 
 TEST(ReadCache, KeysCannotBeImitatedByParameterBytes) {
-  EXPECT_NE(read_cache_key(get("/v1/jobs", {{"a", "1&b=2"}})), read_cache_key(get("/v1/jobs", {{"a", "1"}, {"b", "2"}})));
+  EXPECT_NE(read_cache_key(get("/v1/jobs", {{"a", "1&b=2"}})),
+            read_cache_key(get("/v1/jobs", {{"a", "1"}, {"b", "2"}})));
   EXPECT_NE(read_cache_key(get("/v1/jobs", {{"a=1", ""}})), read_cache_key(get("/v1/jobs", {{"a", "1"}})));
-  EXPECT_EQ(read_cache_key(get("/v1/jobs", {{"b", "2"}, {"a", "1"}})), read_cache_key(get("/v1/jobs", {{"a", "1"}, {"b", "2"}})));
+  EXPECT_EQ(read_cache_key(get("/v1/jobs", {{"b", "2"}, {"a", "1"}})),
+            read_cache_key(get("/v1/jobs", {{"a", "1"}, {"b", "2"}})));
 }
 
 }  // namespace

@@ -60,17 +60,21 @@ TEST(Restart, AKilledRunResumesFromItsCheckpointWithTheSameResult) {
     }
     server.kill9();
   }
-  EXPECT_TRUE(std::filesystem::exists(dir.path() / "resume.db.work" / "checkpoints" / ("job-" + std::to_string(id) + ".ckpt")));
+  EXPECT_TRUE(
+      std::filesystem::exists(dir.path() / "resume.db.work" / "checkpoints" / ("job-" + std::to_string(id) + ".ckpt")));
   ServerProcess server{{db, 1, often}};
   const auto done = wait_for_status(server.port(), id, {"succeeded", "failed", "cancelled"}, 240.0);
   ASSERT_EQ(done["status"], "succeeded") << done.dump();
   const nlohmann::json resumed = http(server.port(), "GET", "/v1/jobs/" + std::to_string(id) + "/result").json();
   ASSERT_TRUE(resumed["stats"]["resumed_at_s"].is_number()) << resumed["stats"].dump();
   EXPECT_GE(resumed["stats"]["resumed_at_s"].get<double>(), 0.1);
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "resume.db.work" / "checkpoints" / ("job-" + std::to_string(id) + ".ckpt")))
+  EXPECT_FALSE(
+      std::filesystem::exists(dir.path() / "resume.db.work" / "checkpoints" / ("job-" + std::to_string(id) + ".ckpt")))
       << "the checkpoint of an ended job is removed";
 
-  const long long again = post_json(server.port(), "/v1/jobs", tiny_spec_flowing("uninterrupted", kFlowTimeS)).json()["id"].get<long long>();
+  const long long again = post_json(server.port(), "/v1/jobs", tiny_spec_flowing("uninterrupted", kFlowTimeS))
+                              .json()["id"]
+                              .get<long long>();
   ASSERT_EQ(wait_for_status(server.port(), again, {"succeeded", "failed"}, 240.0)["status"], "succeeded");
   const nlohmann::json whole = http(server.port(), "GET", "/v1/jobs/" + std::to_string(again) + "/result").json();
   EXPECT_TRUE(whole["stats"]["resumed_at_s"].is_null());

@@ -158,12 +158,14 @@ TEST_F(SlurmCluster, FailingRunIsFailedWithItsMessage) {
 
   // A scree-sim that crashes on the node: failed, with its stderr in the error.
   const auto fake = dir.path() / "crashing-sim";
-  ASSERT_TRUE(run_command({"sh", "-c",
-                           "printf '#!/bin/sh\\necho \"particle 17 left with a non-finite velocity\" >&2\\nexit 1\\n' > \"$0\" "
-                           "&& chmod 755 \"$0\"",
-                           fake.string()})
-                  .ok());
-  ServerProcess crashing{{dir.path() / "crash.db", 1, slurm_args(dir.path() / "work2", {"--slurm-sim", fake.string()})}};
+  ASSERT_TRUE(
+      run_command({"sh", "-c",
+                   "printf '#!/bin/sh\\necho \"particle 17 left with a non-finite velocity\" >&2\\nexit 1\\n' > \"$0\" "
+                   "&& chmod 755 \"$0\"",
+                   fake.string()})
+          .ok());
+  ServerProcess crashing{
+      {dir.path() / "crash.db", 1, slurm_args(dir.path() / "work2", {"--slurm-sim", fake.string()})}};
   const long long id = submit(crashing.port(), tiny_spec("slurm-crash", {}, 0.3));
   const auto crashed = wait_for_status(crashing.port(), id, {"succeeded", "failed", "cancelled"}, 60);
   ASSERT_EQ(crashed["status"], "failed") << crashed.dump();
@@ -198,7 +200,8 @@ TEST_F(SlurmCluster, StoppedOrKilledServerReattachesToItsSlurmJob) {
   const SlurmQuery after_kill = SlurmCli({}).query(slurm_id);
   ASSERT_EQ(after_kill.status, SlurmQueryStatus::found) << after_kill.error;
   EXPECT_TRUE(after_kill.info.state == "RUNNING" || after_kill.info.state == "COMPLETED" ||
-              after_kill.info.state == "COMPLETING") << after_kill.info.state;
+              after_kill.info.state == "COMPLETING")
+      << after_kill.info.state;
 
   ServerProcess server{{db, 1, slurm_args(work)}};
   const auto job = wait_for_status(server.port(), id, {"succeeded", "failed", "cancelled"}, 60);

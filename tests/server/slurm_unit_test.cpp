@@ -91,8 +91,8 @@ TEST(SlurmOutcome, MapsEveryStateWithItsReason) {
   const struct {
     const char* state;
     const char* words;
-  } cases[] = {{"TIMEOUT", "time limit"},       {"OUT_OF_MEMORY", "out of memory"}, {"NODE_FAIL", "node failed"},
-               {"PREEMPTED", "preempted"},       {"BOOT_FAIL", "BOOT_FAIL"},         {"DEADLINE", "DEADLINE"},
+  } cases[] = {{"TIMEOUT", "time limit"},    {"OUT_OF_MEMORY", "out of memory"}, {"NODE_FAIL", "node failed"},
+               {"PREEMPTED", "preempted"},   {"BOOT_FAIL", "BOOT_FAIL"},         {"DEADLINE", "DEADLINE"},
                {"COMPLETED", "no exit code"}};
   for (const auto& c : cases) {
     const SlurmVerdict v = decide_slurm_outcome(facts(c.state));
@@ -122,8 +122,9 @@ TEST(SlurmScript, QuotesPathsAndRecordsTheExitCode) {
   const std::string s = single_job_script("/opt/my sim/scree-sim", "/shared/w/job-3", 4);
   EXPECT_EQ(s.rfind("#!/bin/bash\n", 0), 0u);
   EXPECT_NE(s.find("dir='/shared/w/job-3'"), std::string::npos);
-  EXPECT_NE(s.find("'/opt/my sim/scree-sim' run \"$dir/spec.json\" --out \"$dir/result.json\" --threads 4 --json-progress"),
-            std::string::npos);
+  EXPECT_NE(
+      s.find("'/opt/my sim/scree-sim' run \"$dir/spec.json\" --out \"$dir/result.json\" --threads 4 --json-progress"),
+      std::string::npos);
   EXPECT_NE(s.find("mv -f \"$dir/exit_code.tmp\" \"$dir/exit_code\""), std::string::npos);
   const std::string a = array_job_script("scree-sim", "/w", {7, 9, 12}, 1);
   EXPECT_NE(a.find("job_ids=(7 9 12)"), std::string::npos);
@@ -133,7 +134,8 @@ TEST(SlurmScript, QuotesPathsAndRecordsTheExitCode) {
 
 // The batch script runs scree-sim with OMP_WAIT_POLICY=passive unless the environment set one.
 TEST(SlurmScript, OpenMpThreadsWaitPassivelyUnlessTheSiteChose) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("scree-slurm-omp-" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("scree-slurm-omp-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path fake_sim = dir / "fake-sim";
   {
@@ -160,7 +162,8 @@ TEST(SlurmScript, OpenMpThreadsWaitPassivelyUnlessTheSiteChose) {
 // A flume job's script checkpoints, resumes from a checkpoint it finds, and starts again from
 // t = 0 when scree-sim refuses it; other jobs' scripts pass no checkpoint at all.
 TEST(SlurmScript, CheckpointsAndResumesAndStartsAgainWhenTheCheckpointIsRefused) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("scree-slurm-ckpt-" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("scree-slurm-ckpt-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::filesystem::path fake_sim = dir / "fake-sim";
@@ -197,7 +200,8 @@ TEST(SlurmScript, CheckpointsAndResumesAndStartsAgainWhenTheCheckpointIsRefused)
 
   calls = run_script(single_job_script(fake_sim.string(), dir, 1, true, every));
   ASSERT_EQ(calls.size(), 1u);
-  EXPECT_NE(calls[0].find("--checkpoint " + ckpt + " --checkpoint-every-s 0.25 --checkpoint-every-min 7"), std::string::npos)
+  EXPECT_NE(calls[0].find("--checkpoint " + ckpt + " --checkpoint-every-s 0.25 --checkpoint-every-min 7"),
+            std::string::npos)
       << calls[0];
   EXPECT_EQ(calls[0].find("--resume"), std::string::npos) << "no checkpoint yet: " << calls[0];
 
@@ -247,24 +251,31 @@ TEST(SlurmExecutorResubmission, APreemptedJobIsSubmittedAgainAndResumesFromItsCh
   };
   const std::string state = (dir / "state").string();
   // The first submission is preempted after writing a checkpoint; the second one completes.
-  script("sbatch",
-         "n=$(( $(cat '" + state + ".count' 2>/dev/null || echo 0) + 1 )); echo $n > '" + state + ".count'\n"
-         "for last; do :; done\n"
-         "if [ $n = 1 ]; then FAKE_PREEMPT=1 bash \"$last\" > /dev/null 2>&1; echo PREEMPTED > '" + state + ".'$n\n"
-         "else bash \"$last\" > /dev/null 2>&1; echo COMPLETED > '" + state + ".'$n; fi\n"
-         "echo $n\n");
-  script("scontrol", "s=$(cat '" + state + ".'$4 2>/dev/null) || { echo 'Invalid job id' >&2; exit 1; }\n"
-                     "echo \"JobId=$4 JobState=$s Reason=None ExitCode=0:0 NodeList=node1\"\n");
+  script("sbatch", "n=$(( $(cat '" + state + ".count' 2>/dev/null || echo 0) + 1 )); echo $n > '" + state +
+                       ".count'\n"
+                       "for last; do :; done\n"
+                       "if [ $n = 1 ]; then FAKE_PREEMPT=1 bash \"$last\" > /dev/null 2>&1; echo PREEMPTED > '" +
+                       state +
+                       ".'$n\n"
+                       "else bash \"$last\" > /dev/null 2>&1; echo COMPLETED > '" +
+                       state +
+                       ".'$n; fi\n"
+                       "echo $n\n");
+  script("scontrol", "s=$(cat '" + state +
+                         ".'$4 2>/dev/null) || { echo 'Invalid job id' >&2; exit 1; }\n"
+                         "echo \"JobId=$4 JobState=$s Reason=None ExitCode=0:0 NodeList=node1\"\n");
   script("sacct", "exit 1\n");
   script("squeue", "exit 0\n");
   script("scancel", "exit 0\n");
-  script("fake-sim",
-         "echo \"$*\" >> '" + (dir / "sim-calls").string() + "'\n"
-         "ckpt=''; resumed=false\n"
-         "while [ $# -gt 0 ]; do case \"$1\" in --checkpoint) ckpt=$2;; --resume) resumed=true;; esac; shift; done\n"
-         "[ -n \"$ckpt\" ] && echo state > \"$ckpt\"\n"
-         "[ -n \"$FAKE_PREEMPT\" ] && exit 143\n"
-         "echo \"{\\\"resumed\\\": $resumed}\" > result.json\n");
+  script(
+      "fake-sim",
+      "echo \"$*\" >> '" + (dir / "sim-calls").string() +
+          "'\n"
+          "ckpt=''; resumed=false\n"
+          "while [ $# -gt 0 ]; do case \"$1\" in --checkpoint) ckpt=$2;; --resume) resumed=true;; esac; shift; done\n"
+          "[ -n \"$ckpt\" ] && echo state > \"$ckpt\"\n"
+          "[ -n \"$FAKE_PREEMPT\" ] && exit 143\n"
+          "echo \"{\\\"resumed\\\": $resumed}\" > result.json\n");
   Log log;
   SlurmExecutorOptions options;
   options.work_dir = work;
@@ -316,11 +327,11 @@ ServerOptions parse(std::vector<const char*> args, FieldErrors& errors) {
 
 TEST(SlurmOptions, ParsedWithSlurmDefaults) {
   FieldErrors errors;
-  const ServerOptions o = parse({"--executor", "slurm", "--slurm-workdir", "/shared/w", "--slurm-partition", "gpu,cpu",
-                                 "--slurm-account", "geo-lab", "--slurm-time", "1-02:00:00", "--slurm-mem", "4G",
-                                 "--slurm-sbatch-arg", "--qos=long", "--slurm-sbatch-arg", "--exclusive",
-                                 "--slurm-poll-s", "0.5"},
-                                errors);
+  const ServerOptions o =
+      parse({"--executor", "slurm", "--slurm-workdir", "/shared/w", "--slurm-partition", "gpu,cpu", "--slurm-account",
+             "geo-lab", "--slurm-time", "1-02:00:00", "--slurm-mem", "4G", "--slurm-sbatch-arg", "--qos=long",
+             "--slurm-sbatch-arg", "--exclusive", "--slurm-poll-s", "0.5"},
+            errors);
   EXPECT_TRUE(errors.empty()) << format_field_errors(errors);
   EXPECT_EQ(o.executor, "slurm");
   EXPECT_EQ(o.slurm.work_dir, "/shared/w");

@@ -17,17 +17,24 @@ namespace scree::server {
 namespace {
 
 struct TempDb {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                              ("scree-store-test-" + std::to_string(::getpid()) + "-" +
-                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("scree-store-test-" + std::to_string(::getpid()) + "-" +
+                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
   TempDb() { std::filesystem::create_directories(dir); }
   ~TempDb() { std::filesystem::remove_all(dir); }
   std::string path() const { return (dir / "t.db").string(); }
 };
 
 NewJob job(const std::string& name, double large_kg, double small_kg, std::optional<std::string> key = {}) {
-  return {name, "{\"name\":\"" + name + "\"}", "sha-" + name, std::move(key), {"t1"},
-          {{"large", large_kg}, {"small", small_kg}}, "", {}, std::nullopt};
+  return {name,
+          "{\"name\":\"" + name + "\"}",
+          "sha-" + name,
+          std::move(key),
+          {"t1"},
+          {{"large", large_kg}, {"small", small_kg}},
+          "",
+          {},
+          std::nullopt};
 }
 
 TEST(Store, MigratesToTheCurrentVersionAndReopens) {
@@ -50,7 +57,7 @@ TEST(Store, JobLifeCycleAndRecovery) {
   EXPECT_EQ(a.status, InsertStatus::created);
   const auto claimed = s.write([](Db& db) { return claim_next_job(db, "2024-01-01T00:00:02.000Z"); });
   ASSERT_TRUE(claimed);
-  EXPECT_EQ(claimed->id, a.id);  // oldest first
+  EXPECT_EQ(claimed->id, a.id);         // oldest first
   EXPECT_EQ(claimed->queued_after, 1);  // b still waits (the worker pool sizes threads by it)
   // A crash now: recovery puts the running job back in the queue.
   EXPECT_EQ(s.write([](Db& db) { return requeue_running(db, kJobs, "2024-01-01T00:00:03.000Z"); }), 1);
@@ -59,7 +66,8 @@ TEST(Store, JobLifeCycleAndRecovery) {
   EXPECT_EQ(counts["running"], 0);
   // Cancel of a queued job is immediate; of a final job, refused.
   EXPECT_EQ(s.write([&](Db& db) { return request_cancel(db, kJobs, b.id, "t"); }).outcome, CancelOutcome::cancelled);
-  EXPECT_EQ(s.write([&](Db& db) { return request_cancel(db, kJobs, b.id, "t"); }).outcome, CancelOutcome::already_final);
+  EXPECT_EQ(s.write([&](Db& db) { return request_cancel(db, kJobs, b.id, "t"); }).outcome,
+            CancelOutcome::already_final);
   EXPECT_EQ(s.write([&](Db& db) { return request_cancel(db, kJobs, 999, "t"); }).outcome, CancelOutcome::not_found);
 }
 
@@ -84,8 +92,10 @@ TEST(Store, RunoutFiltersBySpeciesFractionAndSorts) {
     s.write([&](Db& db) {
       const auto id = insert_job(db, job("j" + std::to_string(i), large[i], small[i]), "t").id;
       claim_next_job(db, "t");
-      store_result(db, id, {{"runout", {{"front_x_m", x95[i] + 0.1}, {"x95_m", x95[i]}, {"x99_m", x95[i] + 0.05}}},
-                            {"series", {{"t_s", {0.0, 0.1}}, {"front_x_m", {nullptr, 1.0}}}}}, "t");
+      store_result(db, id,
+                   {{"runout", {{"front_x_m", x95[i] + 0.1}, {"x95_m", x95[i]}, {"x99_m", x95[i] + 0.05}}},
+                    {"series", {{"t_s", {0.0, 0.1}}, {"front_x_m", {nullptr, 1.0}}}}},
+                   "t");
       complete_job(db, id, "succeeded", std::nullopt, "t");
     });
   }
@@ -153,11 +163,19 @@ TEST(CalibrationStore, CacheLookupCancelAndRecovery) {
   const auto experiment = s.write([&](Db& db) {
     return insert_experiment(db, {0, "e", "lab", "2024-01-01", 1.0, "{}", now, {}});
   });
-  const auto c1 = s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "r1", std::string("k"), {}}, now); });
-  const auto c2 = s.write([&](Db& db) { return insert_calibration(db, {"c2", experiment, "{}", "r2", std::nullopt, {}}, now); });
-  EXPECT_EQ(s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "r1", std::string("k"), {}}, now); }).status,
+  const auto c1 = s.write([&](Db& db) {
+    return insert_calibration(db, {"c1", experiment, "{}", "r1", std::string("k"), {}}, now);
+  });
+  const auto c2 = s.write([&](Db& db) {
+    return insert_calibration(db, {"c2", experiment, "{}", "r2", std::nullopt, {}}, now);
+  });
+  EXPECT_EQ(s.write([&](Db& db) {
+               return insert_calibration(db, {"c1", experiment, "{}", "r1", std::string("k"), {}}, now);
+             }).status,
             InsertStatus::replayed);
-  EXPECT_EQ(s.write([&](Db& db) { return insert_calibration(db, {"c1", experiment, "{}", "other", std::string("k"), {}}, now); }).status,
+  EXPECT_EQ(s.write([&](Db& db) {
+               return insert_calibration(db, {"c1", experiment, "{}", "other", std::string("k"), {}}, now);
+             }).status,
             InsertStatus::key_conflict);
   s.write([&](Db& db) {
     EXPECT_EQ(claim_next_calibration(db, now)->id, c1.id);
@@ -176,7 +194,9 @@ TEST(CalibrationStore, CacheLookupCancelAndRecovery) {
   EXPECT_EQ(cancel2.jobs_to_cancel, std::vector<std::int64_t>{j1.id});  // c1 is being cancelled
 
   // A crash: c1 (cancel pending) ends cancelled, c2 too; a plain running one is queued again.
-  const auto c3 = s.write([&](Db& db) { return insert_calibration(db, {"c3", experiment, "{}", "r3", std::nullopt, {}}, now); });
+  const auto c3 = s.write([&](Db& db) {
+    return insert_calibration(db, {"c3", experiment, "{}", "r3", std::nullopt, {}}, now);
+  });
   s.write([&](Db& db) { claim_next_calibration(db, now); });
   EXPECT_EQ(s.write([&](Db& db) { return requeue_running(db, kCalibrations, now); }), 1);
   EXPECT_EQ(s.read([&](Db& db) { return find_calibration(db, c1.id); })->status, "cancelled");
@@ -211,7 +231,9 @@ TEST(CalibrationStore, OlderJobsGetTheirSpecHashAtStart) {
   EXPECT_EQ(s.write([](Db& db) { return backfill_spec_hashes(db); }), 1);
   EXPECT_EQ(s.write([](Db& db) { return backfill_spec_hashes(db); }), 0);
   // {"name":"old"} without its name is the same simulation as {"name":"other"}.
-  const auto hit = s.read([](Db& db) { return find_job_by_spec_hash(db, spec_hash(nlohmann::json{{"name", "other"}})); });
+  const auto hit = s.read([](Db& db) {
+    return find_job_by_spec_hash(db, spec_hash(nlohmann::json{{"name", "other"}}));
+  });
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->id, old.id);
 }
@@ -244,7 +266,8 @@ TEST(Statement, ReadsColumnsByNameWhateverTheirOrder) {
     Statement q = db.prepare("SELECT 1 AS one");
     q.step();
     return q.int64("two");
-  }), std::logic_error);
+  }),
+               std::logic_error);
 }
 
 }  // namespace

@@ -23,14 +23,15 @@ TEST(WriteLane, ReadsAreAnsweredWhileWritesWaitAndExtraWritesGet503) {
   HttpLimits limits;
   limits.write_threads = 1;
   limits.max_pending_writes = 2;
-  HttpServer server(ioc, {boost::asio::ip::make_address("127.0.0.1"), 0}, limits,
-                    [](Request& r) {
-                      if (r.method == "POST") std::this_thread::sleep_for(std::chrono::milliseconds(400));
-                      Response ok;
-                      ok.body = "{}";
-                      return ok;
-                    },
-                    log);
+  HttpServer server(
+      ioc, {boost::asio::ip::make_address("127.0.0.1"), 0}, limits,
+      [](Request& r) {
+        if (r.method == "POST") std::this_thread::sleep_for(std::chrono::milliseconds(400));
+        Response ok;
+        ok.body = "{}";
+        return ok;
+      },
+      log);
   server.start();
   std::vector<std::thread> io;
   for (int i = 0; i < 2; ++i) io.emplace_back([&] { ioc.run(); });
@@ -41,9 +42,12 @@ TEST(WriteLane, ReadsAreAnsweredWhileWritesWaitAndExtraWritesGet503) {
   for (int i = 0; i < 6; ++i)
     writers.emplace_back([&] {
       const HttpReply r = http(port, "POST", "/w", "{}", {{"Content-Type", "application/json"}});
-      if (r.status == 200) ++ok;
-      else if (r.status == 503 && !r.header("retry-after").empty()) ++busy;
-      else ++other;
+      if (r.status == 200)
+        ++ok;
+      else if (r.status == 503 && !r.header("retry-after").empty())
+        ++busy;
+      else
+        ++other;
     });
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the writes are in
   const auto t = Clock::now();

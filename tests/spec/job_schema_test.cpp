@@ -28,8 +28,7 @@ struct SchemaField {
   bool is_item = false;
 };
 
-void collect(const json& node, const std::string& pointer, const std::string& pattern,
-             std::vector<SchemaField>& out) {
+void collect(const json& node, const std::string& pointer, const std::string& pattern, std::vector<SchemaField>& out) {
   if (node.contains("properties")) {
     for (const auto& [key, sub] : node["properties"].items()) {
       out.push_back({pointer + "/" + key, pattern + "/" + key, sub, node, false});
@@ -124,8 +123,8 @@ TEST(JobSchema, DefaultsAreThoseOfTheStructs) {
     if (f.is_item || f.pattern.empty()) continue;
     if (f.node.contains("default")) {
       const json& d = f.pattern.rfind("/flume/segments/*/", 0) == 0 ? segment_doc
-                      : f.pattern.rfind("/repose", 0) == 0             ? repose_doc
-                                                                       : doc;
+                      : f.pattern.rfind("/repose", 0) == 0          ? repose_doc
+                                                                    : doc;
       ASSERT_TRUE(d.contains(json::json_pointer(f.pointer))) << f.pattern;
       EXPECT_EQ(d.at(json::json_pointer(f.pointer)), f.node["default"]) << f.pattern;
       ++compared;
@@ -201,7 +200,8 @@ TEST(JobSchema, EdgeValuesTheSchemaAllowsAreAccepted) {
     doc[json::json_pointer(pointer)] = value;
     const ParseResult result = parse_job_spec(doc);
     EXPECT_FALSE(test::has_error_at(result.errors, pointer))
-        << what << " at " << pointer << " = " << value.dump() << "\n" << format_field_errors(result.errors);
+        << what << " at " << pointer << " = " << value.dump() << "\n"
+        << format_field_errors(result.errors);
     ++checked;
   };
   for (const auto& f : schema_fields()) {

@@ -14,8 +14,8 @@ using nlohmann::json;
 
 struct RuleCase {
   const char* rule;
-  const char* at;     // pointer in the minimal document to set (or remove)
-  const char* value;  // JSON text of the new value; nullptr removes the field
+  const char* at;       // pointer in the minimal document to set (or remove)
+  const char* value;    // JSON text of the new value; nullptr removes the field
   const char* pointer;  // expected error pointer
   const char* message;  // expected error message
 };
@@ -72,8 +72,7 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{"diameter_positive", "/species/0/diameter_min_m", "0", "/species/0/diameter_min_m", "must be > 0"},
         RuleCase{"diameter_min_below_max", "/species/0/diameter_min_m", "0.02", "/species/0/diameter_min_m",
                  "must be < diameter_max_m (0.02)"},
-        RuleCase{"uniform_needs_range", "/species/0/diameter_max_m", nullptr, "/species/0/diameter_max_m",
-                 "required"},
+        RuleCase{"uniform_needs_range", "/species/0/diameter_max_m", nullptr, "/species/0/diameter_max_m", "required"},
         RuleCase{"distribution_choice", "/species/0/distribution", "\"lognormal\"", "/species/0/distribution",
                  "must be one of \"uniform\", \"sieve\""},
         RuleCase{"uniform_no_classes", "/species/0/sieve_classes",
@@ -86,16 +85,15 @@ INSTANTIATE_TEST_SUITE_P(
                  "/species/0/sieve_classes", "must have at least one class (distribution \"sieve\")"},
         RuleCase{"material_modulus_positive", "/material/youngs_modulus_pa", "0", "/material/youngs_modulus_pa",
                  "must be > 0"},
-        RuleCase{"poisson_range", "/material/poisson_ratio", "0.5", "/material/poisson_ratio",
-                 "must be in (-1, 0.5)"},
+        RuleCase{"poisson_range", "/material/poisson_ratio", "0.5", "/material/poisson_ratio", "must be in (-1, 0.5)"},
         RuleCase{"species_poisson_range", "/species/0/material", R"({"poisson_ratio": -1})",
                  "/species/0/material/poisson_ratio", "must be in (-1, 0.5)"},
-        RuleCase{"species_material_unknown", "/species/0/material", R"({"density": 1})",
-                 "/species/0/material/density", "unknown field"},
+        RuleCase{"species_material_unknown", "/species/0/material", R"({"density": 1})", "/species/0/material/density",
+                 "unknown field"},
         RuleCase{"restitution_above_zero", "/contact/flow_base/restitution", "0", "/contact/flow_base/restitution",
                  "must be in (0, 1]"},
-        RuleCase{"restitution_at_most_one", "/contact/flow_flow/restitution", "1.01",
-                 "/contact/flow_flow/restitution", "must be in (0, 1]"},
+        RuleCase{"restitution_at_most_one", "/contact/flow_flow/restitution", "1.01", "/contact/flow_flow/restitution",
+                 "must be in (0, 1]"},
         RuleCase{"friction_non_negative", "/contact/flow_wall/friction", "-0.1", "/contact/flow_wall/friction",
                  "must be >= 0"},
         RuleCase{"rolling_friction_non_negative", "/contact/flow_flow/rolling_friction", "-1",
@@ -113,8 +111,7 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{"flume_object", "/flume", "\"long\"", "/flume", "must be an object"},
         RuleCase{"width_number", "/flume/width_m", "\"wide\"", "/flume/width_m", "must be a number"},
         RuleCase{"width_positive", "/flume/width_m", "0", "/flume/width_m", "must be > 0"},
-        RuleCase{"side_wall_positive", "/flume/side_wall_height_m", "-1", "/flume/side_wall_height_m",
-                 "must be > 0"},
+        RuleCase{"side_wall_positive", "/flume/side_wall_height_m", "-1", "/flume/side_wall_height_m", "must be > 0"},
         RuleCase{"segments_not_empty", "/flume/segments", "[]", "/flume/segments", "must have at least one segment"},
         RuleCase{"segment_length_required", "/flume/segments", R"([{"angle_deg": 0}])", "/flume/segments/0/length_m",
                  "required"},
@@ -218,9 +215,9 @@ TEST(JobSpecParse, CollectsEveryErrorAtOnce) {
   doc["run"]["seed"] = "one";
   const ParseResult result = parse_job_spec(doc);
   EXPECT_FALSE(result.spec.has_value());
-  for (const char* pointer : {"/species/0/diameter_min_m", "/species/1/mass_kg", "/species/1/diameter_min_m",
-                              "/species/1/diameter_max_m", "/species/1/name", "/contact/flow_base/restitution",
-                              "/flume/segmentz", "/run/seed"}) {
+  for (const char* pointer :
+       {"/species/0/diameter_min_m", "/species/1/mass_kg", "/species/1/diameter_min_m", "/species/1/diameter_max_m",
+        "/species/1/name", "/contact/flow_base/restitution", "/flume/segmentz", "/run/seed"}) {
     EXPECT_TRUE(test::has_error_at(result.errors, pointer)) << pointer << "\n" << format_field_errors(result.errors);
   }
   EXPECT_EQ(result.errors.size(), 8u) << format_field_errors(result.errors);

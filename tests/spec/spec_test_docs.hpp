@@ -44,7 +44,8 @@ inline JobSpec full_spec() {
   small.diameter_min_m = 0.01;
   small.diameter_max_m = 0.02;
   spec.species = {large, small};
-  spec.contact = {"scree", "cdt", "liggghts", "spring_only", "liggghts", {0.6, 0.1, 0.3}, {0.2, 0.15, 0.4}, {0.25, 0.05, 1.0}};
+  spec.contact = {"scree",    "cdt",           "liggghts",       "spring_only",
+                  "liggghts", {0.6, 0.1, 0.3}, {0.2, 0.15, 0.4}, {0.25, 0.05, 1.0}};
   spec.run.end_time_s = 7.5;
   spec.run.time_step_s = 1e-6;
   spec.run.seed = 18446744073709551615ULL;

@@ -42,9 +42,17 @@ void require_server_binary() {
 
 ServerProcess::ServerProcess(ServerConfig c) {
   require_server_binary();
-  std::vector<std::string> args = {SCREE_SERVER_PATH, "--db", c.db_path.string(), "--listen", c.listen,
-                                   "--workers", std::to_string(c.workers), "--threads-per-job", "1",
-                                   "--sim", SCREE_SIM_PATH};
+  std::vector<std::string> args = {SCREE_SERVER_PATH,
+                                   "--db",
+                                   c.db_path.string(),
+                                   "--listen",
+                                   c.listen,
+                                   "--workers",
+                                   std::to_string(c.workers),
+                                   "--threads-per-job",
+                                   "1",
+                                   "--sim",
+                                   SCREE_SIM_PATH};
   if (c.http_threads > 0) args.insert(args.end(), {"--http-threads", std::to_string(c.http_threads)});
   // Runs at the tests' own priority: a shared test machine's load must not starve them.
   args.insert(args.end(), {"--progress-interval-s", "0.2", "--job-nice", "0"});
@@ -91,7 +99,8 @@ ServerProcess::~ServerProcess() {
     std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (log.size() > 6000) log = "..." + log.substr(log.size() - 6000);
     std::cerr << "scree-server " << (exited ? "had exited (status " + std::to_string(status) + ")" : "still running")
-              << "; its log:\n" << log << "\n";
+              << "; its log:\n"
+              << log << "\n";
     if (exited) pid_ = -1;
   }
   if (pid_ > 0) terminate();

@@ -21,7 +21,9 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kG = 9.81;
 const Material kSoft{"soft", 1e7, 0.25};
 
-double effective_modulus_pa(const Material& m) { return m.youngs_modulus_pa / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio)); }
+double effective_modulus_pa(const Material& m) {
+  return m.youngs_modulus_pa / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
+}
 
 // Root of f on [lo, hi] by bisection (f(lo) < 0 < f(hi)).
 double bisect(const std::function<double(double)>& f, double lo, double hi) {
@@ -38,12 +40,13 @@ TEST(CohesionSjkr, SphereOnPlaneSettlesAtTheCohesiveEquilibriumOverlap) {
   ip.cohesion_energy_density_j_m3 = k;
   ParticleStore store;
   store.add(test::sphere(Vec3(0, 0, r * (1.0 - 1e-6)), r, rho));
-  Simulation sim(SimulationSettings{}, {kSoft}, test::uniform_interactions(1, ip), std::move(store), {test::floor_wall()});
+  Simulation sim(SimulationSettings{}, {kSoft}, test::uniform_interactions(1, ip), std::move(store),
+                 {test::floor_wall()});
   sim.run_until(0.5);
   const double m = rho * 4.0 / 3.0 * kPi * r * r * r;
   const double stiffness = 4.0 / 3.0 * effective_modulus_pa(kSoft) * std::sqrt(r);
-  const double expected = bisect([&](double d) { return stiffness * std::pow(d, 1.5) - m * kG - k * kPi * (2 * r * d - d * d); },
-                                 1e-9, 0.5 * r);
+  const double expected = bisect(
+      [&](double d) { return stiffness * std::pow(d, 1.5) - m * kG - k * kPi * (2 * r * d - d * d); }, 1e-9, 0.5 * r);
   const double without_cohesion = std::pow(m * kG / stiffness, 2.0 / 3.0);
   const double overlap = r - sim.particles().position_m()[0].z();
   EXPECT_NEAR(overlap, expected, 0.01 * expected);
@@ -81,7 +84,8 @@ TEST(AirDrag, FallingSphereFollowsTheTanhLawToTerminalSpeed) {
   store.add(test::sphere(Vec3(0, 0, 100.0), r, rho));
   Simulation sim(s, {kSoft}, test::uniform_interactions(1, InteractionParameters{}), std::move(store), {});
   const double m = rho * 4.0 / 3.0 * kPi * r * r * r;
-  const double v_t = std::sqrt(2.0 * m * kG / (s.air_drag.air_density_kg_m3 * s.air_drag.drag_coefficient * kPi * r * r));
+  const double v_t =
+      std::sqrt(2.0 * m * kG / (s.air_drag.air_density_kg_m3 * s.air_drag.drag_coefficient * kPi * r * r));
   for (double t : {0.1, 0.3, 1.0}) {
     sim.run_until(t);
     const double v = -sim.particles().velocity_m_s()[0].z();

@@ -59,8 +59,8 @@ TEST(RollingEpsd2, SmallRotationStiffnessIsTangentialStiffnessTimesRStarSquared)
   EXPECT_EQ(m.z(), 0.0);
   EXPECT_EQ(stored, m) << "the spring stores the torque it returns";
   // A second step adds the same increment: the stiffness is k_r, not a one-off.
-  const Vec3 m2 = RollingEpsd2::compute(stored, k.n, Vec3(0, omega, 0), k.dt_s, normal, k.r_eff_m, k.c,
-                                        HistoryFrame::rotate);
+  const Vec3 m2 =
+      RollingEpsd2::compute(stored, k.n, Vec3(0, omega, 0), k.dt_s, normal, k.r_eff_m, k.c, HistoryFrame::rotate);
   EXPECT_NEAR(m2.y() / m.y(), 2.0, 1e-12);
 }
 
@@ -71,8 +71,8 @@ TEST(RollingEpsd, SmallRotationStiffnessIsAiEtAlTwoPointTwoFiveKnMuR2RStar2) {
   const double kr = 2.25 * kn * std::pow(k.c.rolling_friction * k.r_eff_m, 2);
   const double omega = 1e-3 * k.c.rolling_friction * k.r_eff_m * normal.force_n / (kr * k.dt_s);
   Vec3 stored = Vec3::Zero();
-  const Vec3 m = RollingEpsd::compute(stored, k.n, Vec3(omega, 0, 0), k.dt_s, normal, k.r_eff_m, k.c,
-                                      HistoryFrame::rotate);
+  const Vec3 m =
+      RollingEpsd::compute(stored, k.n, Vec3(omega, 0, 0), k.dt_s, normal, k.r_eff_m, k.c, HistoryFrame::rotate);
   EXPECT_NEAR(-m.x() / (omega * k.dt_s) / kr, 1.0, 1e-12);
   // For nu = 0.25 and mu_r = 0.2 LIGGGHTS's epsd2 spring is 8 G* / (3 E* mu_r^2) = 14.3 x stiffer.
   const double kr2 = epsd2_rolling_stiffness(normal, k.r_eff_m, k.c);
@@ -106,8 +106,10 @@ TEST(RollingEpsd2, StoredTorqueKeepsItsLengthOrIsLeftAsLiggghtsLeavesIt) {
   const Vec3 n(std::sin(phi), 0, std::cos(phi));
   const Vec3 old(-0.5 * cap, 0, 0);
   Vec3 kept = old, left = old;
-  const Vec3 m_kept = RollingEpsd2::compute(kept, n, Vec3::Zero(), k.dt_s, normal, k.r_eff_m, k.c, HistoryFrame::rotate);
-  const Vec3 m_left = RollingEpsd2::compute(left, n, Vec3::Zero(), k.dt_s, normal, k.r_eff_m, k.c, HistoryFrame::liggghts);
+  const Vec3 m_kept =
+      RollingEpsd2::compute(kept, n, Vec3::Zero(), k.dt_s, normal, k.r_eff_m, k.c, HistoryFrame::rotate);
+  const Vec3 m_left =
+      RollingEpsd2::compute(left, n, Vec3::Zero(), k.dt_s, normal, k.r_eff_m, k.c, HistoryFrame::liggghts);
   EXPECT_NEAR(m_kept.norm() / old.norm(), 1.0, 1e-12);
   EXPECT_NEAR(m_kept.dot(n), 0.0, 1e-12 * old.norm());
   EXPECT_EQ(m_left, old) << "LIGGGHTS's epsd2 never projects the stored torque";
@@ -122,8 +124,8 @@ struct TangentialCase {
   double gamma() const { return normal.damping_n_s_m * c.tangential_damping_ratio; }
   double cap() const { return c.friction * normal.force_n; }
   Vec3 force(Vec3& shear, const Vec3& vt, CoulombTest coulomb, HistoryFrame frame = HistoryFrame::rotate) const {
-    return tangential_history_force(shear, n, vt, dt_s, normal.force_n, normal.contact_radius_m,
-                                    normal.damping_n_s_m, c, coulomb, frame);
+    return tangential_history_force(shear, n, vt, dt_s, normal.force_n, normal.contact_radius_m, normal.damping_n_s_m,
+                                    c, coulomb, frame);
   }
 };
 
@@ -188,8 +190,8 @@ TEST(Integrator, VelocityVerletEvaluatesForcesWithTheHalfStepVelocity) {
     ParticleStore store;
     store.add(test::sphere(Vec3(0, 0, 1.0), r, rho, v0));
     // A soft material so that the long step is stable (no contact happens anyway).
-    Simulation sim(s, {Material{"soft", 1e5, 0.25}}, test::uniform_interactions(1, {0.5, 0.0, 0.5}),
-                   std::move(store), {});
+    Simulation sim(s, {Material{"soft", 1e5, 0.25}}, test::uniform_interactions(1, {0.5, 0.0, 0.5}), std::move(store),
+                   {});
     sim.step();
     const Vec3 a0 = accel(v0);
     const Vec3 v_half = v0 + 0.5 * dt * a0;

@@ -35,8 +35,8 @@ SimulationSettings no_gravity(double dt_s, DampingModel damping = DampingModel::
 }
 
 // Two spheres approach along x at +-v/2 each... or a sphere hits the floor wall (wall = true).
-ImpactResult run_impact(const std::vector<Material>& materials, double r1, double rho1, double r2,
-                        double rho2, double v, double restitution, bool wall, double dt_s,
+ImpactResult run_impact(const std::vector<Material>& materials, double r1, double rho1, double r2, double rho2,
+                        double v, double restitution, bool wall, double dt_s,
                         DampingModel damping = DampingModel::exact_no_pull) {
   InteractionParameters ip;
   ip.friction = 0.0;
@@ -93,7 +93,11 @@ constexpr double kPi = 3.14159265358979323846;
 double sphere_mass(double r, double rho) { return rho * 4.0 / 3.0 * kPi * r * r * r; }
 
 TEST(ChungOoiTest1, ElasticImpactOfTwoIdenticalSpheresMatchesHertz) {
-  struct Case { const char* name; Material m; double density, force_kn, overlap_um, time_us; };
+  struct Case {
+    const char* name;
+    Material m;
+    double density, force_kn, overlap_um, time_us;
+  };
   // The published reference values (Chung & Ooi 2011, table 4) and the closed forms both.
   const Case cases[] = {{"glass", {"glass", 48e9, 0.20}, 2800, 10.70, 274, 40.3},
                         {"limestone", {"limestone", 20e9, 0.25}, 2500, 7.11, 368, 54.2}};
@@ -113,7 +117,11 @@ TEST(ChungOoiTest1, ElasticImpactOfTwoIdenticalSpheresMatchesHertz) {
 }
 
 TEST(ChungOoiTest2, ElasticImpactOfSphereWithRigidPlaneMatchesHertz) {
-  struct Case { const char* name; Material m; double density, force_kn, overlap_um, time_us; };
+  struct Case {
+    const char* name;
+    Material m;
+    double density, force_kn, overlap_um, time_us;
+  };
   const Case cases[] = {{"Al alloy", {"al", 70e9, 0.30}, 2699, 11.37, 49.7, 732},
                         {"Mg alloy", {"mg", 40e9, 0.35}, 1800, 7.23, 52.1, 767}};
   for (const Case& c : cases) {
@@ -160,10 +168,9 @@ TEST_P(DampedImpact, AchievedRestitutionMatchesInput) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    RestitutionRange, DampedImpact,
-    ::testing::Combine(::testing::Values(0.2, 0.4, 0.6, 0.8, 0.9),
-                       ::testing::Values(DampingModel::exact_no_pull, DampingModel::exact_pull)));
+INSTANTIATE_TEST_SUITE_P(RestitutionRange, DampedImpact,
+                         ::testing::Combine(::testing::Values(0.2, 0.4, 0.6, 0.8, 0.9),
+                                            ::testing::Values(DampingModel::exact_no_pull, DampingModel::exact_pull)));
 
 TEST(DampedImpact, LiggghtsClosedFormMissesTargetWithoutPullButExactModelMeetsIt) {
   // The reduced Hertz equation shows why the tabulated factor is needed: LIGGGHTS's closed-form

@@ -37,8 +37,8 @@ double simulated_time_to_angle(Integrator integrator, double ratio, double theta
   store.add(test::sphere(Vec3(c * std::sin(theta0), 0, c * std::cos(theta0)) * (1.0 - 2e-5), r, 2650));
   SimulationSettings s;
   s.integrator = integrator;
-  Simulation sim(s, {Material{"rock", 1e9, 0.25}}, test::uniform_interactions(1, {0.5, 0.0, 0.5}),
-                 std::move(store), {});
+  Simulation sim(s, {Material{"rock", 1e9, 0.25}}, test::uniform_interactions(1, {0.5, 0.0, 0.5}), std::move(store),
+                 {});
   while (sim.time_s() < 2.0) {
     sim.step();
     const Vec3 p = sim.particles().position_m()[0];
