@@ -4,49 +4,18 @@
 
 namespace scree::client {
 
-Args::Args(const std::vector<std::string>& words, const ArgSpec& spec) {
-  bool only_positionals = false;
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    const std::string& w = words[i];
-    if (only_positionals || w.size() < 3 || w.rfind("--", 0) != 0) {
-      if (w == "--") {
-        only_positionals = true;
-        continue;
-      }
-      if (!only_positionals && w.size() > 1 && w[0] == '-' && w != "-") throw UsageError("unknown option '" + w + "'");
-      positionals_.push_back(w);
-      continue;
-    }
-    std::string name = w.substr(2);
-    std::optional<std::string> inline_value;
-    if (const auto eq = name.find('='); eq != std::string::npos) {
-      inline_value = name.substr(eq + 1);
-      name.erase(eq);
-    }
-    if (spec.flags.count(name)) {
-      if (inline_value) throw UsageError("option --" + name + " takes no value");
-      flags_.insert(name);
-    } else if (spec.with_value.count(name)) {
-      if (!inline_value) {
-        if (i + 1 >= words.size()) throw UsageError("option --" + name + " needs a value");
-        inline_value = words[++i];
-      }
-      values_[name].push_back(*inline_value);
-    } else {
-      throw UsageError("unknown option '--" + name + "'");
-    }
+namespace {
+
+CommandArgs parsed(const std::vector<std::string>& words, const ArgSpec& spec) {
+  try {
+    return CommandArgs(words, spec);
+  } catch (const CommandArgsError& e) {
+    throw UsageError(e.what());
   }
 }
 
-std::optional<std::string> Args::value(const std::string& name) const {
-  const auto it = values_.find(name);
-  if (it == values_.end() || it->second.empty()) return std::nullopt;
-  return it->second.back();
-}
+}  // namespace
 
-std::vector<std::string> Args::values(const std::string& name) const {
-  const auto it = values_.find(name);
-  return it == values_.end() ? std::vector<std::string>{} : it->second;
-}
+Args::Args(const std::vector<std::string>& words, const ArgSpec& spec) : CommandArgs(parsed(words, spec)) {}
 
 }  // namespace scree::client

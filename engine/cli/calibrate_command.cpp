@@ -13,6 +13,7 @@
 #include "cli/run_command.hpp"
 #include "cli/spec_file.hpp"
 #include "core/comma_list.hpp"
+#include "core/command_args.hpp"
 #include "core/durable_file.hpp"
 #include "core/field_error.hpp"
 #include "spec/job_spec_json.hpp"
@@ -58,36 +59,38 @@ std::string parse_calibrate_options(const std::vector<std::string>& args, Calibr
   command << "scree-sim calibrate";
   for (const std::string& a : args) command << " " << a;
   o.workflow.command = command.str();
-  for (std::size_t a = 0; a < args.size(); ++a) {
-    const std::string& arg = args[a];
-    if (a + 1 >= args.size()) return arg + " needs a value";
-    const std::string& v = args[++a];
-    if (arg == "--experiment")
-      o.experiment_path = v;
-    else if (arg == "--base")
-      o.base_path = v;
-    else if (arg == "--out")
-      o.out_path = v;
-    else if (arg == "--candidates")
-      o.workflow.candidates = split_comma_list(v);
-    else if (arg == "--simulator")
-      o.simulator_name = v;
-    else if (arg == "--threads" || arg == "--seeds") {
-      int n = 0;
-      try {
-        n = std::stoi(v);
-      } catch (...) {
-        n = 0;
-      }
-      if (n <= 0 || (arg == "--seeds" && n < 2))
-        return arg + " needs a positive integer" + (arg == "--seeds" ? " >= 2" : "");
-      if (arg == "--threads")
-        o.workflow.threads = n;
-      else
-        o.workflow.seeds = static_cast<std::size_t>(n);
-    } else {
-      return "unknown option '" + arg + "'";
+  const ArgSpec spec{{"experiment", "base", "out", "candidates", "simulator", "threads", "seeds"}, {}};
+  std::optional<CommandArgs> parsed;
+  try {
+    parsed.emplace(args, spec);
+  } catch (const CommandArgsError& e) {
+    return e.what();
+  }
+  const CommandArgs& a = *parsed;
+  if (!a.positionals().empty()) return "unexpected argument " + a.positionals()[0];
+  o.experiment_path = a.value("experiment").value_or("");
+  o.base_path = a.value("base").value_or("");
+  o.out_path = a.value("out").value_or("");
+  if (a.has("candidates")) o.workflow.candidates = split_comma_list(*a.value("candidates"));
+  if (a.has("simulator")) o.simulator_name = *a.value("simulator");
+  for (const char* name : {"threads", "seeds"}) {
+    if (!a.has(name)) continue;
+    const bool seeds = std::string(name) == "seeds";
+    int n = 0;
+    try {
+      std::size_t used = 0;
+      const std::string v = *a.value(name);
+      n = std::stoi(v, &used);
+      if (used != v.size()) n = 0;
+    } catch (...) {
+      n = 0;
     }
+    if (n <= 0 || (seeds && n < 2))
+      return std::string("--") + name + " needs a positive integer" + (seeds ? " >= 2" : "");
+    if (seeds)
+      o.workflow.seeds = static_cast<std::size_t>(n);
+    else
+      o.workflow.threads = n;
   }
   if (o.experiment_path.empty() || o.base_path.empty() || o.out_path.empty())
     return "--experiment, --base and --out are required";

@@ -7,6 +7,7 @@
 
 #include "cli/progress_line.hpp"
 #include "cli/spec_file.hpp"
+#include "core/command_args.hpp"
 #include "core/durable_file.hpp"
 #include "scenario/run_flume_job.hpp"
 #include "scenario/vtk_writer.hpp"
@@ -64,53 +65,52 @@ std::optional<double> positive_number(const std::string& text) {
 
 // Fills `o` from the arguments; returns an error message, empty when they are fine.
 std::string parse_run_options(const std::vector<std::string>& args, RunOptions& o) {
-  for (std::size_t a = 0; a < args.size(); ++a) {
-    const std::string& arg = args[a];
-    const auto value = [&]() -> std::optional<std::string> {
-      if (a + 1 >= args.size()) return std::nullopt;
-      return args[++a];
-    };
-    std::string* path = arg == "--out"               ? &o.out_path
-                        : arg == "--vtk"             ? &o.vtk_dir
-                        : arg == "--state-out"       ? &o.state_out_path
-                        : arg == "--state-in"        ? &o.state_in_path
-                        : arg == "--final-state-out" ? &o.final_state_path
-                        : arg == "--checkpoint"      ? &o.checkpoint_path
-                        : arg == "--resume"          ? &o.resume_path
-                                                     : nullptr;
-    if (path) {
-      const auto v = value();
-      if (!v || v->empty()) return arg + " needs a path";
-      *path = *v;
-    } else if (arg == "--tank-cache") {
-      const auto v = value();
-      if (!v || v->empty()) return "--tank-cache needs a directory";
-      o.tank_cache_dir = *v;
-    } else if (arg == "--no-tank-cache") {
-      o.tank_cache_dir = std::string();
-    } else if (arg == "--threads" || arg == "--checkpoint-every-s" || arg == "--checkpoint-every-min") {
-      const auto v = value();
-      const std::optional<double> x = v ? positive_number(*v) : std::nullopt;
-      if (!x) return arg + " needs a positive number";
-      if (arg == "--threads") {
-        if (*x != std::floor(*x) || *x > 4096) return "--threads needs a positive integer";
-        o.threads = static_cast<int>(*x);
-      } else {
-        (arg == "--checkpoint-every-s" ? o.checkpoint_every_s : o.checkpoint_every_min) = *x;
-      }
-    } else if (arg == "--progress") {
-      o.progress = true;
-    } else if (arg == "--json-progress") {
-      o.json_progress = true;
-    } else if (!arg.empty() && arg[0] == '-') {
-      return "unknown option " + arg;
-    } else if (o.job_path.empty()) {
-      o.job_path = arg;
+  const ArgSpec spec{{"out", "vtk", "state-out", "state-in", "final-state-out", "checkpoint", "resume", "tank-cache",
+                      "threads", "checkpoint-every-s", "checkpoint-every-min"},
+                     {"no-tank-cache", "progress", "json-progress"}};
+  std::optional<CommandArgs> parsed;
+  try {
+    parsed.emplace(args, spec);
+  } catch (const CommandArgsError& e) {
+    return e.what();
+  }
+  const CommandArgs& a = *parsed;
+  const std::pair<const char*, std::string*> paths[] = {{"out", &o.out_path},
+                                                        {"vtk", &o.vtk_dir},
+                                                        {"state-out", &o.state_out_path},
+                                                        {"state-in", &o.state_in_path},
+                                                        {"final-state-out", &o.final_state_path},
+                                                        {"checkpoint", &o.checkpoint_path},
+                                                        {"resume", &o.resume_path}};
+  for (const auto& [name, path] : paths) {
+    if (!a.has(name)) continue;
+    *path = *a.value(name);
+    if (path->empty()) return std::string("--") + name + " needs a path";
+  }
+  if (a.has("tank-cache")) {
+    o.tank_cache_dir = *a.value("tank-cache");
+    if (o.tank_cache_dir->empty()) return "--tank-cache needs a directory";
+  }
+  if (a.flag("no-tank-cache")) {
+    if (a.has("tank-cache")) return "--tank-cache and --no-tank-cache exclude each other";
+    o.tank_cache_dir = std::string();
+  }
+  for (const char* name : {"threads", "checkpoint-every-s", "checkpoint-every-min"}) {
+    if (!a.has(name)) continue;
+    const std::optional<double> x = positive_number(*a.value(name));
+    if (!x) return std::string("--") + name + " needs a positive number";
+    if (std::string(name) == "threads") {
+      if (*x != std::floor(*x) || *x > 4096) return "--threads needs a positive integer";
+      o.threads = static_cast<int>(*x);
     } else {
-      return "unexpected argument " + arg;
+      (std::string(name) == "checkpoint-every-s" ? o.checkpoint_every_s : o.checkpoint_every_min) = *x;
     }
   }
-  if (o.job_path.empty()) return "run needs a JOB.json";
+  o.progress = a.flag("progress");
+  o.json_progress = a.flag("json-progress");
+  if (a.positionals().size() > 1) return "unexpected argument " + a.positionals()[1];
+  if (a.positionals().empty()) return "run needs a JOB.json";
+  o.job_path = a.positionals()[0];
   if (o.out_path.empty()) return "run needs --out RESULT.json";
   if (!o.resume_path.empty() && !o.state_in_path.empty()) return "--resume and --state-in exclude each other";
   return {};

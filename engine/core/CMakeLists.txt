@@ -1,6 +1,6 @@
 # scree_core: what every program shares, whether it runs the DEM or not: input errors with their
-# JSON pointers, UTF-8 text, comma lists, the states of stored work, exact binary archives and
-# durable files.
+# JSON pointers, UTF-8 text, comma lists, command-line arguments, the states of stored work,
+# exact binary archives and durable files.
 # No Eigen, no OpenMP: the client, the job-spec reader and the report link this, not the engine.
 add_library(scree_core
   field_error.cpp
@@ -8,5 +8,6 @@ add_library(scree_core
   utf8.cpp
   binary_archive.cpp
   durable_file.cpp
+  command_args.cpp
 )
 target_include_directories(scree_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

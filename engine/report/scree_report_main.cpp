@@ -12,11 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/command_args.hpp"
 #include "report/paper_report.hpp"
 
 namespace {
 
 using namespace scree::report;
+using scree::ArgSpec, scree::CommandArgs, scree::CommandArgsError;
 
 constexpr int kExitOk = 0, kExitFailed = 1, kExitInvalid = 2;
 
@@ -64,22 +66,14 @@ bool write_file(const std::filesystem::path& path, const std::string& text) {
 int cmd_paper(const std::vector<std::string>& args) {
   std::string out_dir, title = "Paper findings";
   std::vector<std::string> result_paths, experiment_paths;
-  for (std::size_t a = 0; a < args.size(); ++a) {
-    const std::string& arg = args[a];
-    if (arg == "--out" || arg == "--experiment" || arg == "--title") {
-      if (a + 1 >= args.size()) return usage_error(arg + " needs a value");
-      const std::string& value = args[++a];
-      if (arg == "--out")
-        out_dir = value;
-      else if (arg == "--experiment")
-        experiment_paths.push_back(value);
-      else
-        title = value;
-    } else if (arg.rfind("--", 0) == 0) {
-      return usage_error("unknown option " + arg);
-    } else {
-      result_paths.push_back(arg);
-    }
+  try {
+    const CommandArgs a(args, ArgSpec{{"out", "experiment", "title"}, {}});
+    out_dir = a.value("out").value_or("");
+    title = a.value("title").value_or(title);
+    experiment_paths = a.values("experiment");
+    result_paths = a.positionals();
+  } catch (const CommandArgsError& e) {
+    return usage_error(e.what());
   }
   if (out_dir.empty()) return usage_error("paper needs --out DIR");
   if (result_paths.empty()) return usage_error("paper needs at least one RESULT.json");

@@ -99,6 +99,32 @@ TEST_F(ScreeSimCli, MalformedJsonAndUsageErrorsExitTwo) {
   EXPECT_EQ(run("validate /nonexistent/job.json").exit_code, 2);
 }
 
+TEST_F(ScreeSimCli, OptionsTakeInlineValuesAndBadOnesAreNamed) {
+  // The same parser as every program of the tree (core/command_args.hpp): --opt=value works, and
+  // each usage error names its option and exits 2 without writing anything.
+  const fs::path job = write("job.json", kTinyJob);
+  const fs::path out = dir_ / "result.json";
+  const Outcome ok = run("run " + job.string() + " --out=" + out.string() + " --threads=1");
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_TRUE(fs::exists(out));
+  const std::string r = " --out " + (dir_ / "r.json").string();
+  const std::pair<std::string, std::string> bad[] = {
+      {"run " + job.string() + r + " --bogus", "unknown option '--bogus'"},
+      {"run " + job.string() + r + " --threads", "option --threads needs a value"},
+      {"run " + job.string() + r + " --threads 1.5", "--threads needs a positive integer"},
+      {"run " + job.string() + r + " --progress=yes", "option --progress takes no value"},
+      {"run " + job.string() + r + " --tank-cache d --no-tank-cache", "exclude each other"},
+      {"run " + job.string() + " other.json" + r, "unexpected argument other.json"},
+      {"calibrate --experiment e.json --base b.json --out o.json --seeds 1", "--seeds needs a positive integer >= 2"},
+      {"calibrate --experiment e.json --base b.json --out o.json extra", "unexpected argument extra"}};
+  for (const auto& [cmd, message] : bad) {
+    const Outcome o = run(cmd);
+    EXPECT_EQ(o.exit_code, 2) << cmd << "\n" << o.output;
+    EXPECT_NE(o.output.find(message), std::string::npos) << cmd << "\n" << o.output;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "r.json"));
+}
+
 TEST_F(ScreeSimCli, FailedRunExitsOne) {
   // The output file cannot be written: the run itself fails (exit 1), not the spec.
   const fs::path job = write("job.json", kTinyJob);

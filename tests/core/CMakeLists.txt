@@ -1,6 +1,7 @@
 # The core library on its own: no engine, so a failure here is the core's.
 include(GoogleTest)
 add_executable(scree_core_tests
+  command_args_test.cpp
   comma_list_test.cpp
   field_error_test.cpp
   json_pointer_test.cpp
