@@ -60,12 +60,9 @@ std::string parse_calibrate_options(const std::vector<std::string>& args, Calibr
   for (const std::string& a : args) command << " " << a;
   o.workflow.command = command.str();
   const ArgSpec spec{{"experiment", "base", "out", "candidates", "simulator", "threads", "seeds"}, {}};
-  std::optional<CommandArgs> parsed;
-  try {
-    parsed.emplace(args, spec);
-  } catch (const CommandArgsError& e) {
-    return e.what();
-  }
+  std::string error;
+  const std::optional<CommandArgs> parsed = parse_command_args(args, spec, error);
+  if (!parsed) return error;
   const CommandArgs& a = *parsed;
   if (!a.positionals().empty()) return "unexpected argument " + a.positionals()[0];
   o.experiment_path = a.value("experiment").value_or("");

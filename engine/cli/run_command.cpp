@@ -68,12 +68,9 @@ std::string parse_run_options(const std::vector<std::string>& args, RunOptions& 
   const ArgSpec spec{{"out", "vtk", "state-out", "state-in", "final-state-out", "checkpoint", "resume", "tank-cache",
                       "threads", "checkpoint-every-s", "checkpoint-every-min"},
                      {"no-tank-cache", "progress", "json-progress"}};
-  std::optional<CommandArgs> parsed;
-  try {
-    parsed.emplace(args, spec);
-  } catch (const CommandArgsError& e) {
-    return e.what();
-  }
+  std::string error;
+  const std::optional<CommandArgs> parsed = parse_command_args(args, spec, error);
+  if (!parsed) return error;
   const CommandArgs& a = *parsed;
   const std::pair<const char*, std::string*> paths[] = {{"out", &o.out_path},
                                                         {"vtk", &o.vtk_dir},

@@ -48,4 +48,14 @@ std::vector<std::string> CommandArgs::values(const std::string& name) const {
   return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
+std::optional<CommandArgs> parse_command_args(const std::vector<std::string>& words, const ArgSpec& spec,
+                                              std::string& error) {
+  try {
+    return CommandArgs(words, spec);
+  } catch (const CommandArgsError& e) {
+    error = e.what();
+    return std::nullopt;
+  }
+}
+
 }  // namespace scree

@@ -38,4 +38,9 @@ class CommandArgs {
   std::map<std::string, std::vector<std::string>> values_;
 };
 
+// The parsed arguments, or nullopt with the reason in `error` (for callers that report usage
+// errors as messages rather than exceptions).
+std::optional<CommandArgs> parse_command_args(const std::vector<std::string>& words, const ArgSpec& spec,
+                                              std::string& error);
+
 }  // namespace scree
