@@ -16,6 +16,8 @@ case "$kind" in
     # Leaks are reported at exit (the default); UBSan stops at the first report, with a stack.
     export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_stack_use_after_return=1:strict_string_checks=1}"
     export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+    # Library caches that live until exit (fontconfig's, filled through librsvg and pango).
+    export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/deploy/lsan.supp:print_suppressions=0}"
     ;;
   tsan)
     flags="-fsanitize=thread -fno-omit-frame-pointer"

@@ -24,12 +24,23 @@ void* counted_allocation(std::size_t bytes) {
 }
 }  // namespace
 
+// Every replaceable form that the step could reach: the nothrow forms too (std::stable_sort's
+// temporary buffer takes one), so that no allocation escapes the count and every block is freed
+// by the allocator that made it (ASan's alloc-dealloc-mismatch otherwise: the nothrow new was the
+// runtime's, its delete this file's free).
 void* operator new(std::size_t bytes) { return counted_allocation(bytes); }
 void* operator new[](std::size_t bytes) { return counted_allocation(bytes); }
+void* operator new(std::size_t bytes, const std::nothrow_t&) noexcept {
+  operator_new_calls.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(bytes == 0 ? 1 : bytes);
+}
+void* operator new[](std::size_t bytes, const std::nothrow_t& tag) noexcept { return operator new(bytes, tag); }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace scree {
 namespace {

@@ -43,8 +43,10 @@ TEST(Fault, IoErrorGives503AndAnIntactDatabase) {
   EXPECT_EQ(list["items"][0]["name"], "before");
   const HttpReply after = post_json(port, "/v1/jobs", tiny_spec("after", {}, 30.0));
   EXPECT_EQ(after.status, 202) << after.body;
-  for (const auto& j : http(port, "GET", "/v1/jobs").json()["items"])
-    http(port, "DELETE", "/v1/jobs/" + std::to_string(j["id"].get<long long>()));
+  // The listing held in a variable: a range-for over a member of the temporary json() would
+  // outlive that temporary (ASan: heap-use-after-free).
+  const auto jobs = http(port, "GET", "/v1/jobs").json();
+  for (const auto& j : jobs["items"]) http(port, "DELETE", "/v1/jobs/" + std::to_string(j["id"].get<long long>()));
 }
 
 TEST(Fault, FullDiskGives503AndTheServerGoesOnOnceThereIsRoom) {
