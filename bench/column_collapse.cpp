@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "core/rng.hpp"
 #include "simulation/simulation.hpp"
 
@@ -69,11 +70,9 @@ int main(int argc, char** argv) {
     const std::string arg = argv[a];
     if (arg == "--steps" && a + 1 < argc)
       steps = std::stoul(argv[++a]);
-    else if (arg == "--threads" && a + 1 < argc) {
-      threads.clear();
-      std::stringstream ss(argv[++a]);
-      for (std::string t; std::getline(ss, t, ',');) threads.push_back(std::stoi(t));
-    } else if (arg == "--out" && a + 1 < argc)
+    else if (arg == "--threads" && a + 1 < argc)
+      threads = bench::parse_thread_counts(argv[++a]);
+    else if (arg == "--out" && a + 1 < argc)
       out_path = argv[++a];
     else {
       std::cerr << "usage: scree-bench-column [--steps N] [--threads 1,2] [--out report.json]\n";
@@ -87,17 +86,16 @@ int main(int argc, char** argv) {
   // every thread count from copies of that same state.
   omp_set_num_threads(threads.back());
   Simulation warm = make_column();
-  const auto warm_start = std::chrono::steady_clock::now();
+  const auto warm_start = bench::Clock::now();
   warm.run_until(0.25);
-  std::printf("warm-up to t = %.3f s: %.1f s wall\n", warm.time_s(),
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - warm_start).count());
+  std::printf("warm-up to t = %.3f s: %.1f s wall\n", warm.time_s(), bench::seconds_since(warm_start));
   for (int t : threads) {
     omp_set_num_threads(t);
     Simulation sim = warm;
     const std::uint64_t rebuilds0 = sim.neighbor_rebuilds();
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = bench::Clock::now();
     sim.run_steps(steps);
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall_s = bench::seconds_since(start);
     const auto d = sim.diagnostics();
     const auto mem = sim.memory_usage();
     const double rate = static_cast<double>(sim.particles().moving_count()) * static_cast<double>(steps) / wall_s;

@@ -18,23 +18,16 @@
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "scenario/settled_state.hpp"
 #include "spec/job_spec_json.hpp"
 
 namespace {
 
 using namespace scree;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// CPU time of the whole process, all threads (s): on a shared machine a one-thread run's CPU time
-// is a steadier figure than its wall time.
-double process_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using bench::Clock;
+using bench::process_cpu_s;
+using bench::seconds_since;
 
 JobSpec read_spec(const std::string& path) {
   std::ifstream in(path);
@@ -70,11 +63,9 @@ int main(int argc, char** argv) {
       warm_up_s = std::stod(argv[++a]);
     else if (arg == "--repeat" && a + 1 < argc)
       repeat = std::stoi(argv[++a]);
-    else if (arg == "--threads" && a + 1 < argc) {
-      threads.clear();
-      std::stringstream ss(argv[++a]);
-      for (std::string t; std::getline(ss, t, ',');) threads.push_back(std::stoi(t));
-    } else if (arg == "--out" && a + 1 < argc)
+    else if (arg == "--threads" && a + 1 < argc)
+      threads = bench::parse_thread_counts(argv[++a]);
+    else if (arg == "--out" && a + 1 < argc)
       out_path = argv[++a];
     else {
       std::cerr << "scree-bench-flume: unknown argument " << arg << "\n";

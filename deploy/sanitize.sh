@@ -43,11 +43,7 @@ jobs="${SCREE_SANITIZE_JOBS:-$(nproc)}"
 
 bash "$root/deploy/install-deps.sh"
 if [[ "$cxx" == clang* ]] && ! command -v "$cxx" >/dev/null 2>&1; then
-  sudo_cmd=()
-  if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
-  export DEBIAN_FRONTEND=noninteractive
-  "${sudo_cmd[@]}" apt-get update -qq
-  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends clang libclang-rt-dev libomp-dev
+  bash "$root/deploy/apt-install-missing.sh" clang libclang-rt-dev libomp-dev
 fi
 
 launcher=()

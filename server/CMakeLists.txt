@@ -4,40 +4,10 @@ find_package(SQLite3 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 
-# Embeds text files as chunked raw string literals (ISO C++ guarantees only 65536-character
-# literals), rewritten only when the text changes.
-function(scree_embed_texts out_cpp)
-  set(body "#include \"embedded_texts.hpp\"\n#include <string>\n\nnamespace scree::server {\n")
-  math(EXPR last "${ARGC} - 1")
-  foreach(i RANGE 1 ${last} 2)
-    math(EXPR j "${i} + 1")
-    set(symbol ${ARGV${i}})
-    set(path ${ARGV${j}})
-    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
-    file(READ ${path} text)
-    string(FIND "${text}" ")EMBED\"" at)
-    if(NOT at EQUAL -1)
-      message(FATAL_ERROR "${path} contains the raw-string delimiter )EMBED\"")
-    endif()
-    string(LENGTH "${text}" length)
-    set(chunks "")
-    set(pos 0)
-    while(pos LESS length)
-      string(SUBSTRING "${text}" ${pos} 30000 piece)
-      string(APPEND chunks "      R\"EMBED(${piece})EMBED\",\n")
-      math(EXPR pos "${pos} + 30000")
-    endwhile()
-    string(APPEND body "\nstd::string_view ${symbol}() {\n  static const std::string text = [] {\n"
-           "    const char* const parts[] = {\n${chunks}    };\n"
-           "    std::string s;\n    for (const char* p : parts) s += p;\n    return s;\n  }();\n  return text;\n}\n")
-  endforeach()
-  string(APPEND body "\n}  // namespace scree::server\n")
-  file(WRITE ${out_cpp}.tmp "${body}")
-  configure_file(${out_cpp}.tmp ${out_cpp} COPYONLY)
-endfunction()
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedTexts.cmake)
 
 set(SCREE_EMBEDDED_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_texts.cpp)
-scree_embed_texts(${SCREE_EMBEDDED_CPP}
+scree_embed_texts(${SCREE_EMBEDDED_CPP} embedded_texts.hpp scree::server
   openapi_text ${PROJECT_SOURCE_DIR}/schemas/openapi.json
   experiment_schema_text ${PROJECT_SOURCE_DIR}/schemas/experiment.schema.json)
 

@@ -29,34 +29,11 @@ W1_LIMIT_M, X50_LIMIT_M, SEPARATION_LIMIT_M = 0.15, 0.15, 0.10
 
 
 def scree_grains(path, profile, names):
-    with open(path) as f:
-        state = json.load(f)
-    out = []
-    for p in state["particles"]:
-        if p.get("fixed"):
-            continue
-        m = p.get("density", deposit.DEFAULT_DENSITY) * 4.0 / 3.0 * math.pi * p["r"] ** 3
-        out.append((profile.channel_x(p["x"], p["z"]), m, names[p["species"]]))
-    return out
+    return [g[:3] for g in deposit.typed_grains_from_scree(path, profile, names)]
 
 
 def liggghts_grains(path, profile, spec):
-    names = [s["name"] for s in spec["species"]]
-    density = {k + 1: s.get("density_kg_m3", deposit.DEFAULT_DENSITY) for k, s in enumerate(spec["species"])}
-    with open(path) as f:
-        lines = f.read().splitlines()
-    start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-    ix = {c: k for k, c in enumerate(lines[start].split()[2:])}
-    out = []
-    for line in lines[start + 1:]:
-        v = line.split()
-        if not v or int(v[ix["type"]]) not in density:
-            continue
-        t = int(v[ix["type"]])
-        r = float(v[ix["radius"]])
-        out.append((profile.channel_x(float(v[ix["x"]]), float(v[ix["z"]])), density[t] * 4.0 / 3.0 * math.pi * r ** 3,
-                    names[t - 1]))
-    return out
+    return [g[:3] for g in deposit.typed_grains_from_liggghts(path, profile, spec)]
 
 
 def subset(grains, name):
@@ -82,8 +59,7 @@ def compare_with_experiment(name, spec, scree, names, experiment_path):
     """The reference is an experiment document (a weighed deposit: cumulative percent at the right
     edges of its bins): Scree's deposit is weighed on the same bins, both curves are normalised to
     their own mass on the grid, and W1 = sum |F_scree - F_ref| x bin width (the bins' resolution)."""
-    with open(experiment_path) as f:
-        exp = json.load(f)
+    exp = deposit.read_json(experiment_path)
     xs = exp["deposit"]["x_m"]
     width = xs[1] - xs[0]
     row = {"case": name, "grains_scree": len(scree), "grains_liggghts": -1, "reference": "experiment (binned)",
@@ -103,8 +79,7 @@ def compare_with_experiment(name, spec, scree, names, experiment_path):
 
 
 def compare(name, spec_path, scree_path, liggghts_path):
-    with open(spec_path) as f:
-        spec = json.load(f)
+    spec = deposit.read_json(spec_path)
     profile = deposit.Profile(spec.get("flume", {}))
     names = [s["name"] for s in spec["species"]]
     s = scree_grains(scree_path, profile, names)

@@ -71,37 +71,56 @@ class Profile:
         return best[1]
 
 
-def grains_from_scree(path, profile):
+def read_json(path):
     with open(path) as f:
-        state = json.load(f)
+        return json.load(f)
+
+
+def sphere_mass_kg(density_kg_m3, radius_m):
+    return density_kg_m3 * 4.0 / 3.0 * math.pi * radius_m ** 3
+
+
+def typed_grains_from_scree(path, profile, names=None):
+    """(channel x, mass kg, species name, diameter m) of each moving grain of a Scree state (the
+    name '' without names)."""
     out = []
-    for p in state["particles"]:
-        if p["fixed"]:
+    for p in read_json(path)["particles"]:
+        if p.get("fixed"):
             continue
-        m = p["density"] * 4.0 / 3.0 * math.pi * p["r"] ** 3
-        out.append((profile.channel_x(p["x"], p["z"]), m))
+        m = sphere_mass_kg(p.get("density", DEFAULT_DENSITY), p["r"])
+        out.append((profile.channel_x(p["x"], p["z"]), m, names[p["species"]] if names else "", 2.0 * p["r"]))
     return out
 
 
-def grains_from_liggghts(path, profile, densities):
-    """densities[type] (kg/m^3) for the grain types; the dump holds id type x y z radius."""
+def typed_grains_from_liggghts(path, profile, spec):
+    """(channel x, mass kg, species name, diameter m) of each grain of a LIGGGHTS dump (id type x y z
+    radius); atom type k + 1 is the spec's species k, other types (base spheres) are left out."""
+    species = spec["species"]
     with open(path) as f:
         lines = f.read().splitlines()
     start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-    cols = lines[start].split()[2:]
-    ix = {c: k for k, c in enumerate(cols)}
+    ix = {c: k for k, c in enumerate(lines[start].split()[2:])}
     out = []
     for line in lines[start + 1:]:
         v = line.split()
         if not v:
             continue
         t = int(v[ix["type"]])
-        if t not in densities:
-            continue  # a base sphere (not expected: the dump is of the grains)
+        if t < 1 or t > len(species):
+            continue  # not a grain (the dump is of the flow group)
+        s = species[t - 1]
         r = float(v[ix["radius"]])
-        m = densities[t] * 4.0 / 3.0 * math.pi * r ** 3
-        out.append((profile.channel_x(float(v[ix["x"]]), float(v[ix["z"]])), m))
+        m = sphere_mass_kg(s.get("density_kg_m3", DEFAULT_DENSITY), r)
+        out.append((profile.channel_x(float(v[ix["x"]]), float(v[ix["z"]])), m, s["name"], 2.0 * r))
     return out
+
+
+def grains_from_scree(path, profile):
+    return [(x, m) for x, m, _, _ in typed_grains_from_scree(path, profile)]
+
+
+def grains_from_liggghts(path, profile, spec):
+    return [(x, m) for x, m, _, _ in typed_grains_from_liggghts(path, profile, spec)]
 
 
 def quantile(grains, fraction):
@@ -215,10 +234,8 @@ def main(argv):
                          "of each run +- standard error, the difference B vs A in %% with a 90 %% bootstrap "
                          "interval, and whether that interval lies within +-5 %% (repeatable)")
     args = ap.parse_args(argv)
-    with open(args.spec) as f:
-        spec = json.load(f)
+    spec = read_json(args.spec)
     profile = Profile(spec.get("flume", {}))
-    densities = {k + 1: s.get("density_kg_m3", DEFAULT_DENSITY) for k, s in enumerate(spec["species"])}
 
     def labelled(items, default):
         for k, item in enumerate(items):
@@ -226,7 +243,7 @@ def main(argv):
             yield (label or "%s%d" % (default, k + 1)), path
 
     deposits = [(label, grains_from_scree(path, profile)) for label, path in labelled(args.scree, "scree")]
-    deposits += [(label, grains_from_liggghts(path, profile, densities)) for label, path in labelled(args.liggghts, "liggghts")]
+    deposits += [(label, grains_from_liggghts(path, profile, spec)) for label, path in labelled(args.liggghts, "liggghts")]
     for pool in args.pool:
         name, _, members = pool.partition("=")
         found = dict(deposits)

@@ -25,29 +25,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import deposit  # noqa: E402  (Profile, grains_from_liggghts: the same channel x as deposit.py)
 
-DEFAULT_DENSITY = 2650.0
-
-
-def typed_grains(path, profile, spec):
-    """(channel x, mass kg, species name, diameter m) of each grain of the dump."""
-    species = spec["species"]
-    with open(path) as f:
-        lines = f.read().splitlines()
-    start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-    ix = {c: k for k, c in enumerate(lines[start].split()[2:])}
-    out = []
-    for line in lines[start + 1:]:
-        v = line.split()
-        if not v:
-            continue
-        t = int(v[ix["type"]])
-        if t < 1 or t > len(species):
-            continue  # not a grain (the dump is of the flow group)
-        s = species[t - 1]
-        r = float(v[ix["radius"]])
-        m = s.get("density_kg_m3", DEFAULT_DENSITY) * 4.0 / 3.0 * math.pi * r ** 3
-        out.append((profile.channel_x(float(v[ix["x"]]), float(v[ix["z"]])), m, s["name"], 2.0 * r))
-    return out
+typed_grains = deposit.typed_grains_from_liggghts
 
 
 def grid(spec, bin_width):
@@ -66,14 +44,13 @@ def grid(spec, bin_width):
 
 def released_mass(state_path, names):
     """Mass (kg) of each species, and of all, among the moving grains of a Scree settled state."""
-    with open(state_path) as f:
-        state = json.load(f)
+    state = deposit.read_json(state_path)
     state_names = state.get("species_names", names)
     out = {"all": 0.0}
     for p in state["particles"]:
         if p.get("fixed"):
             continue
-        m = p.get("density", DEFAULT_DENSITY) * 4.0 / 3.0 * math.pi * p["r"] ** 3
+        m = deposit.sphere_mass_kg(p.get("density", deposit.DEFAULT_DENSITY), p["r"])
         name = state_names[p["species"]]
         out[name] = out.get(name, 0.0) + m
         out["all"] += m
@@ -119,8 +96,7 @@ def main(argv):
     args = ap.parse_args(argv)
     if args.released and len(args.released) != len(args.dumps):
         ap.error("--released needs one settled state per dump")
-    with open(args.spec) as f:
-        spec = json.load(f)
+    spec = deposit.read_json(args.spec)
     profile = deposit.Profile(spec.get("flume", {}))
     edges = grid(spec, args.bin_width)
     names = [s["name"] for s in spec["species"]]

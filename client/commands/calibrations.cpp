@@ -195,9 +195,7 @@ int cmd_calibration_wait(const Context& ctx, const std::vector<std::string>& wor
 }
 
 int cmd_calibration_status(const Context& ctx, const std::vector<std::string>& words) {
-  const Args args(words, {});
-  expect_positionals(args.positionals(), 1, "calibration ID");
-  const nlohmann::json c = ctx.client().get_json("/v1/calibrations/" + job_id_arg(args.positionals()[0]));
+  const nlohmann::json c = get_by_id(ctx, words, "calibrations", "calibration ID");
   if (ctx.json) {
     print_json(ctx.out, c);
   } else {

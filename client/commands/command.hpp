@@ -62,6 +62,11 @@ void add_query(std::string& query, const std::string& key, const std::string& va
 // Exactly `n` positionals, else UsageError naming `what`.
 void expect_positionals(const std::vector<std::string>& positionals, std::size_t n, const std::string& what);
 
+// The document of one stored thing: `words` must be exactly its id (no options); GET
+// /v1/<collection>/<id>. `what` names the id in the usage error ("job ID").
+nlohmann::json get_by_id(const Context& ctx, const std::vector<std::string>& words, const std::string& collection,
+                         const std::string& what);
+
 // What the commands that show stored work (jobs, calibrations) print alike.
 // The id of work just created, alone on a line (its document with --json).
 void print_created(const Context& ctx, const nlohmann::json& created);

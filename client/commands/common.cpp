@@ -1,6 +1,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "args.hpp"
 #include "commands/command.hpp"
 #include "errors.hpp"
 #include "output.hpp"
@@ -26,6 +27,13 @@ std::string job_id_arg(const std::string& text) {
       text.find_first_not_of('0') == std::string::npos)
     throw UsageError("'" + text + "' is not an id (a positive integer)");
   return text;
+}
+
+nlohmann::json get_by_id(const Context& ctx, const std::vector<std::string>& words, const std::string& collection,
+                         const std::string& what) {
+  const Args args(words, {});
+  expect_positionals(args.positionals(), 1, what);
+  return ctx.client().get_json("/v1/" + collection + "/" + job_id_arg(args.positionals()[0]));
 }
 
 void add_query(std::string& query, const std::string& key, const std::string& value) {

@@ -59,9 +59,7 @@ int cmd_experiment_list(const Context& ctx, const std::vector<std::string>& word
 }
 
 int cmd_experiment_show(const Context& ctx, const std::vector<std::string>& words) {
-  const Args args(words, {});
-  expect_positionals(args.positionals(), 1, "experiment ID");
-  const nlohmann::json e = ctx.client().get_json("/v1/experiments/" + job_id_arg(args.positionals()[0]));
+  const nlohmann::json e = get_by_id(ctx, words, "experiments", "experiment ID");
   if (ctx.json) {
     print_json(ctx.out, e);
     return exit_ok;

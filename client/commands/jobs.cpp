@@ -55,9 +55,7 @@ int cmd_wait(const Context& ctx, const std::vector<std::string>& words) {
 }
 
 int cmd_status(const Context& ctx, const std::vector<std::string>& words) {
-  const Args args(words, {});
-  expect_positionals(args.positionals(), 1, "job ID");
-  const nlohmann::json job = ctx.client().get_json("/v1/jobs/" + job_id_arg(args.positionals()[0]));
+  const nlohmann::json job = get_by_id(ctx, words, "jobs", "job ID");
   if (ctx.json) {
     print_json(ctx.out, job);
   } else {

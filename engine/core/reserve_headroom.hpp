@@ -15,4 +15,11 @@ void reserve_headroom(std::vector<T>& v, std::size_t n) {
   if (n > v.capacity()) v.reserve(n + n / 8);
 }
 
+// v becomes n copies of value, growing with headroom.
+template <class T>
+void assign_with_headroom(std::vector<T>& v, std::size_t n, const T& value) {
+  reserve_headroom(v, n);
+  v.assign(n, value);
+}
+
 }  // namespace scree

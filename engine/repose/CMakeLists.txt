@@ -6,9 +6,7 @@ add_library(scree_repose
   repose_result.cpp
   run_repose_job.cpp
 )
-target_include_directories(scree_repose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(scree_repose PUBLIC scree_scenario scree_flume scree_observables scree_spec)
-target_compile_definitions(scree_repose PRIVATE SCREE_VERSION="${PROJECT_VERSION}")
 
 # scree-sim runs repose specs when this module is built (it is added after engine/cli).
 if(TARGET scree-sim)

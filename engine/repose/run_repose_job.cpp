@@ -11,15 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "core/version.hpp"
 #include "observables/bulk_state.hpp"
 #include "observables/rest_detector.hpp"
 #include "repose/repose_sizes.hpp"
 #include "scenario/progress_throttle.hpp"
 #include "spec/job_spec_json.hpp"
-
-#ifndef SCREE_VERSION
-#define SCREE_VERSION "unknown"
-#endif
 
 namespace scree::repose {
 namespace {
@@ -245,7 +242,7 @@ ReposeResult run_repose_job(const JobSpec& spec, const ReposeRunOptions& options
   result.species_names = run.scene().species_names;
   result.spec = to_json(spec);
   result.seed = spec.run.seed;
-  result.version = SCREE_VERSION;
+  result.version = std::string(scree_version());
   return result;
 }
 

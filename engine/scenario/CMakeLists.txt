@@ -7,6 +7,4 @@ add_library(scree_scenario
   settled_state.cpp
   vtk_writer.cpp
 )
-target_include_directories(scree_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(scree_scenario PUBLIC scree_engine scree_spec scree_flume scree_observables)
-target_compile_definitions(scree_scenario PRIVATE SCREE_VERSION="${PROJECT_VERSION}")

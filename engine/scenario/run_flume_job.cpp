@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/durable_file.hpp"
+#include "core/version.hpp"
 #include "observables/bulk_state.hpp"
 #include "observables/deposit_profile.hpp"
 #include "observables/rest_detector.hpp"
@@ -15,10 +16,6 @@
 #include "scenario/channel_sample.hpp"
 #include "scenario/progress_throttle.hpp"
 #include "spec/job_spec_json.hpp"
-
-#ifndef SCREE_VERSION
-#define SCREE_VERSION "unknown"
-#endif
 
 namespace scree {
 
@@ -296,7 +293,7 @@ class FlumeRun {
     st.final_kinetic_energy_mean_j = sim.diagnostics().kinetic_energy_mean_j();
     doc.spec = to_json(spec_);
     doc.seed = spec_.run.seed;
-    doc.version = SCREE_VERSION;
+    doc.version = std::string(scree_version());
     return doc;
   }
 

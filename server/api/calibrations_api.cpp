@@ -81,10 +81,11 @@ Response get_one(const Request& req, ApiContext& ctx) {
 }
 
 Response list(const Request& req, ApiContext& ctx) {
+  auto page = page_request(req, 50, 500);
+  if (auto* r = std::get_if<Response>(&page)) return std::move(*r);
   CalibrationFilter f;
-  auto limit = limit_param(req, 50, 500);
-  if (auto* r = std::get_if<Response>(&limit)) return std::move(*r);
-  f.limit = std::get<int>(limit) + 1;  // one more tells whether another page exists
+  f.limit = std::get<PageRequest>(page).fetch;
+  f.before_id = std::get<PageRequest>(page).before_id;
   f.status = req.query_value("status");
   f.owner = req.query_value("owner");
   if (f.status && !is_work_status(*f.status))
@@ -93,15 +94,9 @@ Response list(const Request& req, ApiContext& ctx) {
     f.experiment_id = parse_id(*e);
     if (!f.experiment_id) return problem(400, "Bad Request", "experiment_id must be a positive integer");
   }
-  auto cursor = cursor_param(req);
-  if (auto* r = std::get_if<Response>(&cursor)) return std::move(*r);
-  f.before_id = std::get<std::optional<std::int64_t>>(cursor);
   return query_answer(req, ctx, [&] {
     auto rows = ctx.store.read([&](Db& db) { return list_calibrations(db, f); });
-    const nlohmann::json next = take_page(rows, f.limit);
-    nlohmann::json items = nlohmann::json::array();
-    for (const CalibrationRow& c : rows) items.push_back(calibration_json(c, false));
-    return nlohmann::json{{"items", items}, {"next_cursor", next}};
+    return page_json(rows, f.limit, [](const CalibrationRow& c) { return calibration_json(c, false); });
   });
 }
 

@@ -58,19 +58,13 @@ Response get_one(const Request& req, ApiContext& ctx) {
 }
 
 Response list(const Request& req, ApiContext& ctx) {
-  auto limit = limit_param(req, 50, 500);
-  if (auto* r = std::get_if<Response>(&limit)) return std::move(*r);
-  const int n = std::get<int>(limit);
-  ExperimentFilter f{std::nullopt, n + 1, req.query_value("lab"), req.query_value("owner")};
-  auto cursor = cursor_param(req);
-  if (auto* r = std::get_if<Response>(&cursor)) return std::move(*r);
-  f.before_id = std::get<std::optional<std::int64_t>>(cursor);
+  auto page = page_request(req, 50, 500);
+  if (auto* r = std::get_if<Response>(&page)) return std::move(*r);
+  const PageRequest& p = std::get<PageRequest>(page);
+  const ExperimentFilter f{p.before_id, p.fetch, req.query_value("lab"), req.query_value("owner")};
   return query_answer(req, ctx, [&] {
     auto rows = ctx.store.read([&](Db& db) { return list_experiments(db, f); });
-    const nlohmann::json next = take_page(rows, n + 1);
-    nlohmann::json items = nlohmann::json::array();
-    for (const ExperimentRow& r : rows) items.push_back(experiment_json(r, false));
-    return nlohmann::json{{"items", items}, {"next_cursor", next}};
+    return page_json(rows, f.limit, [](const ExperimentRow& r) { return experiment_json(r, false); });
   });
 }
 

@@ -57,6 +57,14 @@ std::variant<std::optional<std::int64_t>, Response> cursor_param(const Request& 
   return id;
 }
 
+std::variant<PageRequest, Response> page_request(const Request& request, int default_limit, int max_limit) {
+  auto limit = limit_param(request, default_limit, max_limit);
+  if (auto* r = std::get_if<Response>(&limit)) return std::move(*r);
+  auto cursor = cursor_param(request);
+  if (auto* r = std::get_if<Response>(&cursor)) return std::move(*r);
+  return PageRequest{std::get<int>(limit) + 1, std::get<std::optional<std::int64_t>>(cursor)};
+}
+
 std::variant<std::optional<double>, Response> number_param(const Request& request, const std::string& name) {
   const auto text = request.query_value(name);
   if (!text) return std::optional<double>{};

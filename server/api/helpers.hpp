@@ -39,6 +39,25 @@ nlohmann::json take_page(std::vector<Row>& rows, int fetched) {
   return std::to_string(rows.back().id);
 }
 
+// ?limit= and ?cursor= of a list paged by id.
+struct PageRequest {
+  int fetch = 0;                          // rows to read: the page size + 1 (the extra row tells
+                                          // whether another page exists)
+  std::optional<std::int64_t> before_id;  // the page continues below this id
+};
+// The page asked for, or the 400 problem of a bad limit or cursor.
+std::variant<PageRequest, Response> page_request(const Request& request, int default_limit, int max_limit);
+
+// The list answer {"items": [to_json(row)...], "next_cursor": ...} of rows read with
+// PageRequest::fetch.
+template <class Row, class ToJson>
+nlohmann::json page_json(std::vector<Row>& rows, int fetched, ToJson to_json) {
+  const nlohmann::json next = take_page(rows, fetched);
+  nlohmann::json items = nlohmann::json::array();
+  for (const Row& row : rows) items.push_back(to_json(row));
+  return {{"items", items}, {"next_cursor", next}};
+}
+
 // True when the client asked for CSV (Accept: text/csv, or ?format=csv).
 bool wants_csv(const Request& request);
 

@@ -45,7 +45,7 @@ Response submit(const Request& req, ApiContext& ctx) {
   std::optional<JobRow> row;
   std::optional<Response> refused;
   const InsertOutcome outcome = ctx.store.write([&](Db& db) {
-    const auto earlier = key ? find_idempotent(db, kJobs, *key, job.spec_sha256, job.owner) : std::nullopt;
+    const auto earlier = find_idempotent(db, kJobs, key, job.spec_sha256, job.owner);
     if (!earlier &&
         (refused = refuse_over_key_limit(estimate, owner_cpu_s_in_flight(db, job.owner.key_sha256), ctx.admission)))
       return InsertOutcome{};
@@ -79,26 +79,20 @@ Response get_job(const Request& req, ApiContext& ctx) {
 }
 
 Response list(const Request& req, ApiContext& ctx) {
+  auto page = page_request(req, 50, 500);
+  if (auto* r = std::get_if<Response>(&page)) return std::move(*r);
   JobFilter f;
-  auto limit = limit_param(req, 50, 500);
-  if (auto* r = std::get_if<Response>(&limit)) return std::move(*r);
-  f.limit = std::get<int>(limit);
+  f.limit = std::get<PageRequest>(page).fetch;
+  f.before_id = std::get<PageRequest>(page).before_id;
   f.status = req.query_value("status");
   if (f.status && !is_work_status(*f.status))
     return problem(400, "Bad Request", "status must be queued, running, succeeded, failed or cancelled");
   f.name = req.query_value("name");
   f.tag = req.query_value("tag");
   f.owner = req.query_value("owner");
-  auto cursor = cursor_param(req);
-  if (auto* r = std::get_if<Response>(&cursor)) return std::move(*r);
-  f.before_id = std::get<std::optional<std::int64_t>>(cursor);
-  ++f.limit;  // one more tells whether another page exists
   return query_answer(req, ctx, [&] {
     auto rows = ctx.store.read([&](Db& db) { return list_jobs(db, f); });
-    nlohmann::json items = nlohmann::json::array();
-    const nlohmann::json next = take_page(rows, f.limit);
-    for (const JobRow& j : rows) items.push_back(job_json(j, false));
-    return nlohmann::json{{"items", items}, {"next_cursor", next}};
+    return page_json(rows, f.limit, [](const JobRow& j) { return job_json(j, false); });
   });
 }
 

@@ -25,9 +25,8 @@ CalibrationRow read_row(const Statement& s) {
 }  // namespace
 
 InsertOutcome insert_calibration(Db& db, const NewCalibration& c, const std::string& now) {
-  if (c.idempotency_key)
-    if (const auto earlier = find_idempotent(db, kCalibrations, *c.idempotency_key, c.request_sha256, c.owner))
-      return *earlier;
+  if (const auto earlier = find_idempotent(db, kCalibrations, c.idempotency_key, c.request_sha256, c.owner))
+    return *earlier;
   Statement ins = db.prepare(
       "INSERT INTO calibrations (name, status, experiment_id, request, request_sha256, idempotency_key, created_at, "
       "updated_at, owner_key, owner_name) VALUES (?1, 'queued', ?2, ?3, ?4, ?5, ?6, ?6, ?7, ?8)");

@@ -33,9 +33,7 @@ JobRow read_job(const Statement& s) {
 }  // namespace
 
 InsertOutcome insert_job(Db& db, const NewJob& job, const std::string& now) {
-  if (job.idempotency_key)
-    if (const auto earlier = find_idempotent(db, kJobs, *job.idempotency_key, job.spec_sha256, job.owner))
-      return *earlier;
+  if (const auto earlier = find_idempotent(db, kJobs, job.idempotency_key, job.spec_sha256, job.owner)) return *earlier;
   Statement ins = db.prepare(
       "INSERT INTO jobs (name, status, spec, spec_sha256, idempotency_key, created_at, updated_at, spec_hash, "
       "owner_key, owner_name, estimated_grains, estimated_memory_bytes, estimated_cpu_s) "

@@ -41,11 +41,12 @@ std::optional<Owner> find_owner(Db& db, std::string_view table, std::int64_t id)
   return Owner{s.opt_text("owner_key"), s.opt_text("owner_name")};
 }
 
-std::optional<InsertOutcome> find_idempotent(Db& db, const WorkTable& t, const std::string& key,
+std::optional<InsertOutcome> find_idempotent(Db& db, const WorkTable& t, const std::optional<std::string>& key,
                                              const std::string& body_sha256, const Owner& owner) {
+  if (!key) return std::nullopt;
   Statement s = db.prepare(
       sql({"SELECT id, owner_key, ", t.body_sha256, " AS body_sha256 FROM ", t.table, " WHERE idempotency_key = ?1"}));
-  s.bind(1, key);
+  s.bind(1, *key);
   if (!s.step()) return std::nullopt;
   const std::int64_t id = s.int64("id");
   if (s.opt_text("owner_key") != owner.key_sha256) return InsertOutcome{InsertStatus::other_owner, id};

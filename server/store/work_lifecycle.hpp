@@ -77,8 +77,8 @@ struct InsertOutcome {
 };
 
 // With an Idempotency-Key already used: replayed (same body, same owner), key_conflict or
-// other_owner, with that row's id; nullopt when the key is new (the caller inserts).
-std::optional<InsertOutcome> find_idempotent(Db& db, const WorkTable& t, const std::string& key,
+// other_owner, with that row's id; nullopt when the key is new or absent (the caller inserts).
+std::optional<InsertOutcome> find_idempotent(Db& db, const WorkTable& t, const std::optional<std::string>& key,
                                              const std::string& body_sha256, const Owner& owner);
 
 // Marks the first queued row running (attempts + 1, progress reset) and returns its id.

@@ -46,20 +46,7 @@ if [ "${1:-}" = "--stop" ]; then
 fi
 
 # --- packages --------------------------------------------------------------------------------
-packages=(munge slurmctld slurmd slurm-client)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  log "installing ${missing[*]}"
-  sudo_cmd=()
-  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-  export DEBIAN_FRONTEND=noninteractive
-  # Another apt-get may hold the lock (CI images, other jobs): wait for it instead of failing.
-  "${sudo_cmd[@]}" apt-get -o DPkg::Lock::Timeout=300 update -qq
-  "${sudo_cmd[@]}" apt-get -o DPkg::Lock::Timeout=300 install -y -qq --no-install-recommends "${missing[@]}" >&2
-fi
+bash "$(dirname "${BASH_SOURCE[0]}")/../../deploy/apt-install-missing.sh" munge slurmctld slurmd slurm-client >&2
 if [ "$(id -u)" -ne 0 ]; then
   log "the daemons must be started as root (SlurmdUser=root); run this script as root"
   exit 1
