@@ -310,43 +310,49 @@ std::size_t Simulation::thread_first_particle(std::size_t thread, std::size_t th
 }
 
 template <class Rolling>
-void Simulation::forces_of_all_contacts(double history_dt, double half_kick_dt_s) {
-  // One parallel region: each thread computes the pairs its particles own and their wall
-  // contacts, waits for the team (the gather reads partner shares written by other threads), and
-  // gathers its particles' forces. Every result depends only on its own inputs and each sum is
-  // taken in a fixed order, so no result depends on the split or the number of threads.
+void Simulation::forces_on_thread_with(double history_dt, double half_kick_dt_s, std::size_t thread,
+                                       std::size_t threads, bool team) {
+  // Each thread computes the pairs its particles own and their wall contacts, waits for the team
+  // (the gather reads partner shares written by other threads), and gathers its particles'
+  // forces. Every result depends only on its own inputs and each sum is taken in a fixed order,
+  // so no result depends on the split or the number of threads.
   // The barrier only on the team's own region: called directly (no team), the stages run one
   // after the other on the calling thread, which may itself be one of an outer team running
   // several simulations at once (calibrate/simulator.cpp); an orphaned barrier there would bind
   // to that outer team.
-  const bool team = step_uses_team();
-  parallel_region(team, [&](std::size_t thread, std::size_t threads) {
-    const std::size_t first = thread_first_particle(thread, threads);
-    const std::size_t end = thread_first_particle(thread + 1, threads);
-    pair_forces(history_dt, first, end);
-    wall_forces<Rolling>(history_dt, first, end);
-    if (team) {
+  const std::size_t first = thread_first_particle(thread, threads);
+  const std::size_t end = thread_first_particle(thread + 1, threads);
+  pair_forces(history_dt, first, end);
+  wall_forces<Rolling>(history_dt, first, end);
+  if (team) {
 #pragma omp barrier
-    }
-    gather_forces(half_kick_dt_s, first, end);
-  });
+  }
+  gather_forces(half_kick_dt_s, first, end);
+}
+
+void Simulation::forces_on_thread(double history_dt, double half_kick_dt_s, std::size_t thread, std::size_t threads,
+                                  bool team) {
+  switch (settings_.rolling_model) {
+    case RollingModel::none:
+      forces_on_thread_with<RollingNone>(history_dt, half_kick_dt_s, thread, threads, team);
+      break;
+    case RollingModel::cdt:
+      forces_on_thread_with<RollingCdt>(history_dt, half_kick_dt_s, thread, threads, team);
+      break;
+    case RollingModel::epsd:
+      forces_on_thread_with<RollingEpsd>(history_dt, half_kick_dt_s, thread, threads, team);
+      break;
+    case RollingModel::epsd2:
+      forces_on_thread_with<RollingEpsd2>(history_dt, half_kick_dt_s, thread, threads, team);
+      break;
+  }
 }
 
 void Simulation::compute_forces(double history_dt, double half_kick_dt_s) {
-  switch (settings_.rolling_model) {
-    case RollingModel::none:
-      forces_of_all_contacts<RollingNone>(history_dt, half_kick_dt_s);
-      break;
-    case RollingModel::cdt:
-      forces_of_all_contacts<RollingCdt>(history_dt, half_kick_dt_s);
-      break;
-    case RollingModel::epsd:
-      forces_of_all_contacts<RollingEpsd>(history_dt, half_kick_dt_s);
-      break;
-    case RollingModel::epsd2:
-      forces_of_all_contacts<RollingEpsd2>(history_dt, half_kick_dt_s);
-      break;
-  }
+  const bool team = step_uses_team();
+  parallel_region(team, [&](std::size_t thread, std::size_t threads) {
+    forces_on_thread(history_dt, half_kick_dt_s, thread, threads, team);
+  });
 }
 
 double Simulation::contact_elastic_energy_j() const {

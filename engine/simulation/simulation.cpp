@@ -32,7 +32,7 @@ FieldErrors SimulationSettings::validate() const {
 
 Simulation::Simulation(SimulationSettings settings, std::vector<Material> materials,
                        const std::vector<std::vector<InteractionParameters>>& interactions, ParticleStore particles,
-                       std::vector<Wall> walls)
+                       std::vector<Wall> walls, InputsOnly)
     : settings_(std::move(settings)),
       materials_(std::move(materials)),
       pairs_table_(materials_, interactions, settings_.damping_model),
@@ -42,6 +42,13 @@ Simulation::Simulation(SimulationSettings settings, std::vector<Material> materi
       wall_velocity_m_s_(walls_.size(), Vec3::Zero()),
       wall_moved_m_(walls_.size(), 0.0) {
   validate_inputs();
+}
+
+Simulation::Simulation(SimulationSettings settings, std::vector<Material> materials,
+                       const std::vector<std::vector<InteractionParameters>>& interactions, ParticleStore particles,
+                       std::vector<Wall> walls)
+    : Simulation(std::move(settings), std::move(materials), interactions, std::move(particles), std::move(walls),
+                 InputsOnly{}) {
   refresh();
 }
 
@@ -169,20 +176,37 @@ void Simulation::step() {
                      eval_velocity_m_s_.data(),
                      eval_angular_velocity_rad_s_.data(),
                      position_at_build_m_.data()};
-  std::atomic<bool> rebuild{false};
-  parallel_region(step_uses_team(), [&](std::size_t thread, std::size_t threads) {
+  // The walls first: the drift reads no wall, so they may move (and go) before it as well as
+  // after, and the step needs the rebuild decision before its forces.
+  const bool walls_rebuild = advance_clock_and_walls(dt);
+  // One parallel region per step: the drift, a barrier, the forces. When a grain has moved far
+  // enough (or a wall has), the region ends after the drift, the lists are rebuilt, and the
+  // forces run in a region of their own. Every thread reads the flag after the barrier (which
+  // orders the drift's stores before it), so all of them take the same branch.
+  const bool team = step_uses_team();
+  std::atomic<bool> moved_far{false};
+  parallel_region(team, [&](std::size_t thread, std::size_t threads) {
     const std::size_t begin = thread_first_particle(thread, threads);
     const std::size_t end = thread_first_particle(thread + 1, threads);
-    if (drift_range(arrays, begin, end, dt, synchronized, limit2)) rebuild.store(true, std::memory_order_relaxed);
+    if (drift_range(arrays, begin, end, dt, synchronized, limit2)) moved_far.store(true, std::memory_order_relaxed);
+    if (team) {
+#pragma omp barrier
+    }
+    if (walls_rebuild || moved_far.load(std::memory_order_relaxed)) return;
+    forces_on_thread(dt, half, thread, threads, team);
   });
-  time_s_ += dt;
+  if (walls_rebuild || moved_far.load(std::memory_order_relaxed)) {
+    rebuild_neighbors();
+    compute_forces(dt, half);
+  }
+}
+
+bool Simulation::advance_clock_and_walls(double dt_s) {
+  time_s_ += dt_s;
   ++steps_;
   for (std::size_t k = 0; k < walls_.size(); ++k)
     if (wall_active_[k] && time_s_ >= walls_[k].removal_time_s) remove_wall(k);
-  const bool walls_rebuild = walls_moving_ && move_walls(dt);
-
-  if (rebuild.load(std::memory_order_relaxed) || walls_rebuild) rebuild_neighbors();
-  compute_forces(dt, half);
+  return walls_moving_ && move_walls(dt_s);
 }
 
 void Simulation::spatial_sort() {
@@ -247,20 +271,15 @@ void Simulation::build_lists(std::span<const Vec3> x) {
   PairSearchInput in{x, particles_.radius_m(), nm, skin_m_, settings_.parallel_min_items};
   build_pair_list(in, fixed_index_, grid_, pairs_);
   const std::size_t np = pairs_.size();
-  reserve_headroom(pair_history_, np);
-  pair_history_.assign(np, ContactHistory{});
-  reserve_headroom(pair_touching_, np);
-  pair_touching_.assign(np, 0);
+  assign_with_headroom(pair_history_, np, ContactHistory{});
+  assign_with_headroom(pair_touching_, np, std::uint8_t{0});
   owner_force_sum_n_.resize(nm);
   owner_torque_sum_n_m_.resize(nm);
   // Zeroed, not just sized: the gather multiplies open slots by 0 (contact_forces.cpp).
   const std::size_t n_partner_slots = pairs_.partner_pairs.size();
-  reserve_headroom(partner_touching_, n_partner_slots);
-  reserve_headroom(partner_force_n_, n_partner_slots);
-  reserve_headroom(partner_torque_n_m_, n_partner_slots);
-  partner_touching_.assign(n_partner_slots, 0);
-  partner_force_n_.assign(n_partner_slots, Vec3::Zero());
-  partner_torque_n_m_.assign(n_partner_slots, Vec3::Zero());
+  assign_with_headroom(partner_touching_, n_partner_slots, std::uint8_t{0});
+  assign_with_headroom(partner_force_n_, n_partner_slots, Vec3(Vec3::Zero()));
+  assign_with_headroom(partner_torque_n_m_, n_partner_slots, Vec3(Vec3::Zero()));
 
   // Wall candidates: walls within r + skin of each moving particle.
   std::fill(wall_moved_m_.begin(), wall_moved_m_.end(), 0.0);
@@ -284,13 +303,12 @@ void Simulation::build_lists(std::span<const Vec3> x) {
     wall_contact_start_[i + 1] = static_cast<std::uint32_t>(wall_contact_particle_.size());
   }
   const std::size_t nw = wall_contact_particle_.size();
-  for (auto* v : {&wall_force_n_, &wall_torque_n_m_}) reserve_headroom(*v, nw);
-  reserve_headroom(wall_history_, nw);
-  wall_history_.assign(nw, ContactHistory{});
-  reserve_headroom(wall_touching_, nw);
-  wall_touching_.assign(nw, 0);
-  wall_force_n_.resize(nw);
-  wall_torque_n_m_.resize(nw);
+  for (auto* v : {&wall_force_n_, &wall_torque_n_m_}) {
+    reserve_headroom(*v, nw);
+    v->resize(nw);
+  }
+  assign_with_headroom(wall_history_, nw, ContactHistory{});
+  assign_with_headroom(wall_touching_, nw, std::uint8_t{0});
 }
 
 void Simulation::attach_histories(const HistorySnapshot& pair_snapshot, const HistorySnapshot& wall_snapshot) {
@@ -336,15 +354,8 @@ SimulationSnapshot Simulation::snapshot() const {
 Simulation::Simulation(SimulationSettings settings, std::vector<Material> materials,
                        const std::vector<std::vector<InteractionParameters>>& interactions, SimulationSnapshot snap,
                        std::vector<Wall> walls)
-    : settings_(std::move(settings)),
-      materials_(std::move(materials)),
-      pairs_table_(materials_, interactions, settings_.damping_model),
-      particles_(ParticleStore::from_arrays(std::move(snap.particles))),
-      walls_(std::move(walls)),
-      wall_active_(walls_.size(), 1),
-      wall_velocity_m_s_(walls_.size(), Vec3::Zero()),
-      wall_moved_m_(walls_.size(), 0.0) {
-  validate_inputs();
+    : Simulation(std::move(settings), std::move(materials), interactions,
+                 ParticleStore::from_arrays(std::move(snap.particles)), std::move(walls), InputsOnly{}) {
   FieldErrors errors;
   if (snap.wall_active.size() != walls_.size() || snap.wall_vertices_m.size() != 4 * walls_.size() ||
       snap.wall_velocity_m_s.size() != walls_.size() || snap.wall_moved_m.size() != walls_.size())

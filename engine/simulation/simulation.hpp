@@ -150,6 +150,12 @@ class Simulation {
   HistorySnapshot touching_pair_histories() const;
 
  private:
+  // The members set from the inputs and the inputs validated (time step and skin chosen); what
+  // the public constructors share before each sets up its own state.
+  struct InputsOnly {};
+  Simulation(SimulationSettings settings, std::vector<Material> materials,
+             const std::vector<std::vector<InteractionParameters>>& interactions, ParticleStore particles,
+             std::vector<Wall> walls, InputsOnly);
   void validate_inputs();
   void rebuild_neighbors();
   // Translates the moving walls by their velocity x dt; true when one has moved far enough since
@@ -163,10 +169,16 @@ class Simulation {
   void collect_wall_histories(HistorySnapshot& snap) const;
   // Forces at the current positions; with half_kick_dt_s > 0 also the closing half kick of a step.
   void compute_forces(double history_dt_s, double half_kick_dt_s = 0.0);
-  // The three stages of the forces, each over the moving particles [first, end): the pairs they
-  // own (vectorised kernel, all models), their wall contacts, and the gather of their sums.
+  // The forces' part of one thread of the team (`team`: whether there is a team; thread of
+  // threads): the three stages over its moving particles [first, end) — the pairs they own
+  // (vectorised kernel, all models), their wall contacts, a team barrier, the gather of their sums.
+  void forces_on_thread(double history_dt_s, double half_kick_dt_s, std::size_t thread, std::size_t threads, bool team);
   template <class Rolling>
-  void forces_of_all_contacts(double history_dt_s, double half_kick_dt_s);
+  void forces_on_thread_with(double history_dt_s, double half_kick_dt_s, std::size_t thread, std::size_t threads,
+                             bool team);
+  // Advances the clock by dt and the walls with it (removals due by the new time, motion);
+  // true when a wall has moved far enough that the lists must be rebuilt.
+  bool advance_clock_and_walls(double dt_s);
   void pair_forces(double history_dt_s, std::size_t first_owner, std::size_t end_owner);
   template <class Rolling>
   void wall_forces(double history_dt_s, std::size_t first_particle, std::size_t end_particle);
