@@ -4,22 +4,21 @@
 
 namespace scree {
 
-Wall Wall::triangle(const Vec3& a, const Vec3& b, const Vec3& c, std::uint16_t material) {
+Wall Wall::polygon(const std::array<Vec3, 4>& slots, std::size_t count, std::uint16_t material) {
   Wall w;
-  w.vertex_ = {a, b, c, c};
-  w.vertex_count_ = 3;
+  w.vertex_ = slots;
+  w.vertex_count_ = count;
   w.material_ = material;
   w.finish();
   return w;
 }
 
+Wall Wall::triangle(const Vec3& a, const Vec3& b, const Vec3& c, std::uint16_t material) {
+  return polygon({a, b, c, c}, 3, material);
+}
+
 Wall Wall::quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, std::uint16_t material) {
-  Wall w;
-  w.vertex_ = {a, b, c, d};
-  w.vertex_count_ = 4;
-  w.material_ = material;
-  w.finish();
-  return w;
+  return polygon({a, b, c, d}, 4, material);
 }
 
 Wall Wall::rectangle(const Vec3& corner, const Vec3& u, const Vec3& v, std::uint16_t material) {

@@ -50,6 +50,8 @@ class Wall {
 
  private:
   Wall() = default;
+  // The first `count` of `slots` are the polygon's vertices (a triangle repeats its last).
+  static Wall polygon(const std::array<Vec3, 4>& slots, std::size_t count, std::uint16_t material);
   void finish();
 
   std::array<Vec3, 4> vertex_{};

@@ -81,14 +81,21 @@ svg::Panel time_panel(std::string title, std::string y_label) {
   return panel;
 }
 
+// A figure's frame: its title, the ids' prefix and each panel's size (px).
+svg::Figure figure_frame(std::string title, std::string id_prefix, double panel_width_px, double panel_height_px) {
+  svg::Figure figure;
+  figure.title = std::move(title);
+  figure.id_prefix = std::move(id_prefix);
+  figure.panel_width_px = panel_width_px;
+  figure.panel_height_px = panel_height_px;
+  return figure;
+}
+
 }  // namespace
 
 svg::Figure cumulative_mass_figure(const std::vector<ResultCase>& cases, const std::vector<std::string>& keys,
                                    const std::vector<Experiment>& measured, std::string title) {
-  svg::Figure figure;
-  figure.title = std::move(title);
-  figure.panel_width_px = keys.size() > 1 ? 500.0 : 640.0;
-  figure.panel_height_px = 400.0;
+  svg::Figure figure = figure_frame(std::move(title), "fig", keys.size() > 1 ? 500.0 : 640.0, 400.0);
   figure.description = "Cumulative mass percentage along the channel; dashed: beyond the front (isolated grains).";
   for (const std::string& key : keys) {
     svg::Panel panel;
@@ -116,21 +123,13 @@ svg::Figure kinetic_energy_figure(const std::vector<ResultCase>& cases) {
     panel.series.push_back(svg::line(cases[c].label, numbers_at(cases[c].document, "/series/t_s"),
                                      values_at(cases[c].document, "/series/kinetic_energy_mean_j"), style));
   }
-  svg::Figure figure;
-  figure.title = "Average kinetic energy ⟨E_{k}⟩(t)";
+  svg::Figure figure = figure_frame("Average kinetic energy ⟨E_{k}⟩(t)", "ek", 640.0, 400.0);
   figure.panels.push_back(std::move(panel));
-  figure.panel_width_px = 640.0;
-  figure.panel_height_px = 400.0;
-  figure.id_prefix = "ek";
   return figure;
 }
 
 svg::Figure coordination_figure(const std::vector<ResultCase>& cases) {
-  svg::Figure figure;
-  figure.title = "Coordination number Z(t)";
-  figure.id_prefix = "z";
-  figure.panel_width_px = 500.0;
-  figure.panel_height_px = 400.0;
+  svg::Figure figure = figure_frame("Coordination number Z(t)", "z", 500.0, 400.0);
   const std::array<std::pair<const char*, const char*>, 2> kinds{{
       {"Grain–grain contacts", "/series/coordination_number"},
       {"Including base spheres and walls", "/series/coordination_number_all"},
@@ -156,11 +155,8 @@ svg::Figure coordination_figure(const std::vector<ResultCase>& cases) {
 }
 
 svg::Figure segregation_figure(const std::vector<ResultCase>& cases) {
-  svg::Figure figure;
-  figure.title = "Degree of segregation α(t), mean ± standard deviation over bins";
-  figure.id_prefix = "alpha";
-  figure.panel_width_px = 500.0;
-  figure.panel_height_px = 380.0;
+  svg::Figure figure =
+      figure_frame("Degree of segregation α(t), mean ± standard deviation over bins", "alpha", 500.0, 380.0);
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const svg::Values mean = values_at(cases[c].document, "/series/segregation_alpha_mean");
     const svg::Values std_dev = values_at(cases[c].document, "/series/segregation_alpha_std");
@@ -241,12 +237,8 @@ svg::Figure runout_figure(const std::vector<ResultCase>& cases, const std::vecto
   for (const svg::Series& series : panel.series)
     for (const auto& y : series.y) any_upstream = any_upstream || (y && *y < 0.0);
   if (!any_upstream) panel.y.min = 0.0;
-  svg::Figure figure;
-  figure.title = "Runout against the mass fraction of large grains";
+  svg::Figure figure = figure_frame("Runout against the mass fraction of large grains", "runout", 600.0, 400.0);
   figure.panels.push_back(std::move(panel));
-  figure.panel_width_px = 600.0;
-  figure.panel_height_px = 400.0;
-  figure.id_prefix = "runout";
   return figure;
 }
 
