@@ -4,6 +4,7 @@
 // layout; the file formats that use it carry a magic, a version and a checksum (checkpoint.hpp).
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -38,6 +39,18 @@ class ArchiveWriter {
   void string(std::string_view s) {
     value<std::uint64_t>(s.size());
     bytes_.append(s.data(), s.size());
+  }
+  // Optional values as two arrays: the flags, then the values (0 where absent).
+  template <class T>
+  void optionals(const std::vector<std::optional<T>>& v) {
+    std::vector<std::uint8_t> has(v.size());
+    std::vector<T> values(v.size(), T{});
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      has[i] = v[i].has_value();
+      if (v[i]) values[i] = *v[i];
+    }
+    vector(has);
+    vector(values);
   }
   const std::string& bytes() const { return bytes_; }
   std::string take() { return std::move(bytes_); }
@@ -79,6 +92,16 @@ class ArchiveReader {
     std::string s(bytes_.substr(at_, n));
     at_ += n;
     return s;
+  }
+  template <class T>
+  std::vector<std::optional<T>> optionals(std::uint64_t max_count) {
+    const auto has = vector<std::uint8_t>(max_count);
+    const auto values = vector<T>(max_count);
+    if (has.size() != values.size()) fail("optional values whose flags and values differ in length");
+    std::vector<std::optional<T>> v(has.size());
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (has[i]) v[i] = values[i];
+    return v;
   }
   bool at_end() const { return at_ == bytes_.size(); }
   std::size_t offset() const { return at_; }

@@ -13,42 +13,21 @@ constexpr std::uint32_t kFormatVersion = 1;
 constexpr std::uint64_t kMaxRows = std::uint64_t{1} << 32;
 constexpr std::uint64_t kMaxText = std::uint64_t{1} << 30;
 
-void write_optional(ArchiveWriter& out, const std::vector<std::optional<double>>& v) {
-  std::vector<std::uint8_t> has(v.size());
-  std::vector<double> value(v.size(), 0.0);
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    has[i] = v[i].has_value();
-    if (v[i]) value[i] = *v[i];
-  }
-  out.vector(has);
-  out.vector(value);
-}
-
-std::vector<std::optional<double>> read_optional(ArchiveReader& in) {
-  const auto has = in.vector<std::uint8_t>(kMaxRows);
-  const auto value = in.vector<double>(kMaxRows);
-  if (has.size() != value.size()) in.fail("an optional series whose flags and values differ in length");
-  std::vector<std::optional<double>> v(has.size());
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (has[i]) v[i] = value[i];
-  return v;
-}
-
 void write_series(ArchiveWriter& out, const Series& s) {
   out.vector(s.t_s);
   out.vector(s.kinetic_energy_mean_j);
   out.vector(s.coordination_number);
   out.vector(s.coordination_number_all);
-  write_optional(out, s.front_x_m);
-  write_optional(out, s.segregation_alpha_mean);
-  write_optional(out, s.segregation_alpha_std);
+  out.optionals(s.front_x_m);
+  out.optionals(s.segregation_alpha_mean);
+  out.optionals(s.segregation_alpha_std);
   out.value<std::uint64_t>(s.stations.size());
   for (const StationSeries& st : s.stations) {
     out.value(st.x_m);
     out.vector(st.t_s);
     out.vector(st.depth_m);
-    write_optional(out, st.velocity_m_s);
-    write_optional(out, st.force_n_per_m);
+    out.optionals(st.velocity_m_s);
+    out.optionals(st.force_n_per_m);
   }
 }
 
@@ -58,9 +37,9 @@ Series read_series(ArchiveReader& in) {
   s.kinetic_energy_mean_j = in.vector<double>(kMaxRows);
   s.coordination_number = in.vector<double>(kMaxRows);
   s.coordination_number_all = in.vector<double>(kMaxRows);
-  s.front_x_m = read_optional(in);
-  s.segregation_alpha_mean = read_optional(in);
-  s.segregation_alpha_std = read_optional(in);
+  s.front_x_m = in.optionals<double>(kMaxRows);
+  s.segregation_alpha_mean = in.optionals<double>(kMaxRows);
+  s.segregation_alpha_std = in.optionals<double>(kMaxRows);
   const auto stations = in.value<std::uint64_t>();
   if (stations > 100000) in.fail("too many stations");
   for (std::uint64_t k = 0; k < stations; ++k) {
@@ -68,8 +47,8 @@ Series read_series(ArchiveReader& in) {
     st.x_m = in.value<double>();
     st.t_s = in.vector<double>(kMaxRows);
     st.depth_m = in.vector<double>(kMaxRows);
-    st.velocity_m_s = read_optional(in);
-    st.force_n_per_m = read_optional(in);
+    st.velocity_m_s = in.optionals<double>(kMaxRows);
+    st.force_n_per_m = in.optionals<double>(kMaxRows);
     s.stations.push_back(std::move(st));
   }
   const std::size_t n = s.t_s.size();

@@ -61,7 +61,11 @@ Response list(const Request& req, ApiContext& ctx) {
   auto page = page_request(req, 50, 500);
   if (auto* r = std::get_if<Response>(&page)) return std::move(*r);
   const PageRequest& p = std::get<PageRequest>(page);
-  const ExperimentFilter f{p.before_id, p.fetch, req.query_value("lab"), req.query_value("owner")};
+  ExperimentFilter f;
+  f.before_id = p.before_id;
+  f.limit = p.fetch;
+  f.lab = req.query_value("lab");
+  f.owner = req.query_value("owner");
   return query_answer(req, ctx, [&] {
     auto rows = ctx.store.read([&](Db& db) { return list_experiments(db, f); });
     return page_json(rows, f.limit, [](const ExperimentRow& r) { return experiment_json(r, false); });

@@ -54,9 +54,7 @@ std::vector<CalibrationRow> list_calibrations(Db& db, const CalibrationFilter& f
   if (f.experiment_id) s.bind(2, *f.experiment_id);
   if (f.before_id) s.bind(3, *f.before_id);
   s.bind(4, f.limit).bind(5, f.owner);
-  std::vector<CalibrationRow> out;
-  while (s.step()) out.push_back(read_row(s));
-  return out;
+  return s.rows(read_row);
 }
 
 std::optional<ClaimedCalibration> claim_next_calibration(Db& db, const std::string& now) {

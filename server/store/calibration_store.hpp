@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "store/db.hpp"
+#include "store/id_page.hpp"
 #include "store/work_lifecycle.hpp"
 
 namespace scree::server {
@@ -46,11 +47,9 @@ InsertOutcome insert_calibration(Db& db, const NewCalibration& c, const std::str
 
 std::optional<CalibrationRow> find_calibration(Db& db, std::int64_t id);
 
-struct CalibrationFilter {
+struct CalibrationFilter : IdPage {
   std::optional<std::string> status, owner;  // owner: the creating key's name
   std::optional<std::int64_t> experiment_id;
-  std::optional<std::int64_t> before_id;  // cursor: only ids below this
-  int limit = 50;
 };
 // Newest first; request is not selected.
 std::vector<CalibrationRow> list_calibrations(Db& db, const CalibrationFilter& filter);

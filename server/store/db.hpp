@@ -65,6 +65,13 @@ class Statement {
   bool step();
   // Steps to completion (for statements without rows).
   void run();
+  // read(*this) of every remaining row, in order.
+  template <class Read>
+  auto rows(Read read) -> std::vector<decltype(read(*this))> {
+    std::vector<decltype(read(*this))> out;
+    while (step()) out.push_back(read(*this));
+    return out;
+  }
   void reset();
 
   // Columns by result name (the column's name, or its AS alias): a new column in a SELECT

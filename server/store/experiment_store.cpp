@@ -36,9 +36,7 @@ std::vector<ExperimentRow> list_experiments(Db& db, const ExperimentFilter& f) {
                            "AND (?4 IS NULL OR owner_name = ?4) ORDER BY id DESC LIMIT ?3");
   if (f.before_id) s.bind(1, *f.before_id);
   s.bind(2, f.lab).bind(3, f.limit).bind(4, f.owner);
-  std::vector<ExperimentRow> out;
-  while (s.step()) out.push_back(read_row(s));
-  return out;
+  return s.rows(read_row);
 }
 
 void store_comparison(Db& db, std::int64_t job_id, std::int64_t experiment_id, const std::string& document,

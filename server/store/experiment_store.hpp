@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "store/db.hpp"
+#include "store/id_page.hpp"
 #include "store/work_lifecycle.hpp"
 
 namespace scree::server {
@@ -21,9 +22,7 @@ struct ExperimentRow {
 
 std::int64_t insert_experiment(Db& db, const ExperimentRow& row);
 std::optional<ExperimentRow> find_experiment(Db& db, std::int64_t id);
-struct ExperimentFilter {
-  std::optional<std::int64_t> before_id;  // cursor: only ids below this
-  int limit = 50;
+struct ExperimentFilter : IdPage {
   std::optional<std::string> lab, owner;  // owner: the creating key's name
 };
 // Newest first.

@@ -91,9 +91,7 @@ std::vector<JobRow> list_jobs(Db& db, const JobFilter& f) {
   s.bind(1, f.status).bind(2, f.name).bind(3, f.tag);
   if (f.before_id) s.bind(4, *f.before_id);
   s.bind(5, f.limit).bind(6, f.owner);
-  std::vector<JobRow> out;
-  while (s.step()) out.push_back(read_job(s));
-  return out;
+  return s.rows(read_job);
 }
 
 std::optional<ClaimedJob> claim_next_job(Db& db, const std::string& now) {

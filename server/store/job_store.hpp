@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "store/db.hpp"
+#include "store/id_page.hpp"
 #include "store/work_lifecycle.hpp"
 
 namespace scree::server {
@@ -79,10 +80,8 @@ struct CachedJob {
 };
 std::optional<CachedJob> find_job_by_spec_hash(Db& db, const std::string& spec_hash);
 
-struct JobFilter {
+struct JobFilter : IdPage {
   std::optional<std::string> status, name, tag, owner;  // owner: the creating key's name
-  std::optional<std::int64_t> before_id;                // cursor: only ids below this
-  int limit = 50;
 };
 // Newest first; spec is not selected.
 std::vector<JobRow> list_jobs(Db& db, const JobFilter& filter);
