@@ -257,6 +257,13 @@ void score_pairs(const SelectionInput& in, const SelectionScale& k, Selection& s
     }
 }
 
+// The level quantile of one candidate's D_c under the null: calibrated (the two-sided quantile of
+// its profile statistic, noise_model.hpp) or chi2_1's.
+double rival_critical(const SelectionInput& in, std::size_t c) {
+  if (in.null.replicates > 0 && c < in.null.interval_delta.size()) return in.null.interval_delta[c];
+  return chi2_quantile(1.0, in.level);
+}
+
 // The verdict from the scored selection (singles and pairs sorted best first): its kind, the
 // named effects and the reason.
 void decide_verdict(const SelectionInput& in, Selection& s) {
@@ -293,17 +300,29 @@ void decide_verdict(const SelectionInput& in, Selection& s) {
   // adequate (fits): a candidate that fits but lowers chi2 no more than chance would is no
   // explanation of its own.
   if (best && best->fits && s.beyond) {
-    // Near-parallel rivals that fit about as well make the answer ambiguous.
+    // The answer is ambiguous when a rival explains the gap about as well: a near-parallel one
+    // that fits about as well (BIC within near_bic), or any one that is an explanation of its own
+    // (it fits within the noise and improves on existing-only significantly: with the effect's
+    // presence settled by the best candidate's family-wise test, the rival's own D_c is tested at
+    // the level, not family-wise) and which the best does not beat strongly (BIC within
+    // strong_bic: Kass & Raftery's "positive" evidence is not enough to name one of two adequate
+    // explanations).
     for (std::size_t k = 1; k < s.singles.size(); ++k) {
       const CandidateScore& r = s.singles[k];
-      if (!r.admissible || r.bic - best->bic >= in.near_bic) continue;
+      const double bic_gap = r.bic - best->bic;
+      if (!r.admissible || bic_gap >= std::max(in.near_bic, in.strong_bic)) continue;
       const double cosine = residual_cosine(in.existing, in.candidates[best->index].at(best->change),
                                             in.candidates[r.index].at(r.change));
-      if (cosine >= in.parallel_cosine) {
+      const bool parallel = bic_gap < in.near_bic && cosine >= in.parallel_cosine;
+      const bool adequate_rival = r.fits && r.chi2_drop > rival_critical(in, r.index) && bic_gap < in.strong_bic;
+      if (parallel || adequate_rival) {
         s.kind = VerdictKind::ambiguous;
         s.effects = {best->index, r.index};
         s.cosine_of_pair = cosine;
-        s.reason = "two candidates with near-parallel signatures fit equally well";
+        s.reason = parallel ? "two candidates with near-parallel signatures fit equally well"
+                            : "two candidates each fit within the noise and the better one does not win strongly "
+                              "(BIC difference " +
+                                  std::to_string(bic_gap) + " < " + std::to_string(in.strong_bic) + ")";
         return;
       }
     }

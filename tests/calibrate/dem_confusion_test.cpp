@@ -61,6 +61,11 @@ Outcome run_trial(const JobSpec& base, const Row& row, std::uint64_t index) {
   if (row.cohesion_in_library) options.candidates.push_back("cohesion");
   if (const char* seeds = std::getenv("SCREE_DEM_SEEDS")) options.seeds = std::atoi(seeds);
   const CalibrationReport r = run_calibration(measured, base, dem, options);
+  if (std::getenv("SCREE_DEM_DEBUG"))  // the screen's scores of every candidate, to read a verdict
+    for (const CandidateRow& c : r.candidates)
+      std::cout << "  candidate " << c.id << (c.existing ? " (existing)" : "") << ": chi2 " << c.chi2 << " drop "
+                << c.chi2_drop << " bic " << c.bic << " value " << c.fitted_value << " admissible " << c.admissible
+                << " fits " << c.fits << "\n";
   Outcome o;
   o.kind = to_string(r.kind);
   o.reason = r.reason;

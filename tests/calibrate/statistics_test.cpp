@@ -151,6 +151,46 @@ TEST(ModelSelection, VerdictsOnHandMadeSignatures) {
   EXPECT_EQ(select_model(t.input(t.small_noise() - 2.5 * t.c2 + odd, false)).kind, VerdictKind::unexplained);
 }
 
+TEST(ModelSelection, ARivalThatAlsoFitsAndIsNotBeatenStronglyMakesTheAnswerAmbiguous) {
+  // The truth is c2. A rival c4 whose signature is not near-parallel to it (cosine 0.88 < 0.9
+  // after removing the existing e1) fits the gap within the noise too: with a gap of chi2 23 its
+  // own chi2 is (1 - 0.88^2) 23 = 5.2, below the fit's critical value (chi2_10 at 95 %: 18.3), and
+  // c2 beats it by BIC 5.2 < 6 only ("positive", not "strong"): ambiguous, not named. With a
+  // gap of chi2 60 the rival still fits (13.5) but loses strongly: c2 is named.
+  const Toy t;
+  const Eigen::MatrixXd e(t.e1);
+  const Eigen::VectorXd u = remove_span(e, t.c2).normalized();
+  Eigen::VectorXd q = remove_span(e, t.c1);
+  q -= q.dot(u) * u;
+  q.normalize();
+  const double cosine = 0.88;
+  const Eigen::VectorXd c4 = cosine * u + std::sqrt(1.0 - cosine * cosine) * q;
+  SelectionInput in;
+  in.existing = e;
+  in.existing_bounds = {{-100, 100}};
+  in.candidates = {Toy::linear(t.c2), Toy::linear(c4)};
+  in.candidate_bounds = {{0, 100}, {0, 100}};
+  in.z = std::sqrt(23.0) * u;
+  const Selection close = select_model(in);
+  ASSERT_TRUE(close.gap);
+  ASSERT_EQ(close.singles.size(), 2u);
+  EXPECT_EQ(close.singles[0].index, 0u);
+  EXPECT_TRUE(close.singles[1].fits);
+  EXPECT_GT(close.singles[1].chi2_drop, close.beyond_critical);
+  EXPECT_LT(close.singles[1].bic - close.singles[0].bic, in.strong_bic);
+  EXPECT_GT(close.singles[1].bic - close.singles[0].bic, in.near_bic);
+  ASSERT_EQ(close.kind, VerdictKind::ambiguous);
+  EXPECT_EQ(close.effects, (std::vector<std::size_t>{0u, 1u}));
+  EXPECT_NEAR(close.cosine_of_pair, cosine, 1e-9);
+  EXPECT_NE(close.reason.find("each fit within the noise"), std::string::npos) << close.reason;
+  in.z = std::sqrt(60.0) * u;
+  const Selection clear = select_model(in);
+  EXPECT_TRUE(clear.singles[1].fits);
+  EXPECT_GT(clear.singles[1].bic - clear.singles[0].bic, in.strong_bic);
+  ASSERT_EQ(clear.kind, VerdictKind::named);
+  EXPECT_EQ(clear.effects, std::vector<std::size_t>{0u});
+}
+
 TEST(ModelSelection, ACandidateSignificantlyBeyondDriftIsNamedEvenWhenDriftFits) {
   // Existing-only fits within the noise, but c2 lowers chi2 by 7: beyond the family-wise critical
   // value of the nested test (2 one-sided candidates, Bonferroni: 3.84), short of the old rule's
