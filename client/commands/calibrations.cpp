@@ -148,19 +148,28 @@ std::string experiment_arg(const Context& ctx, const std::string& text) {
 
 Outputs outputs_of(const Args& args) { return {args.value("out"), args.value("report-md")}; }
 
+// A job spec file as JSON; UsageError when it is not JSON.
+nlohmann::json base_spec_file(const std::string& path) {
+  const nlohmann::json base = nlohmann::json::parse(read_text_file(path), nullptr, false);
+  if (base.is_discarded()) throw UsageError(path + " is not valid JSON (scree validate " + path + " shows where)");
+  return base;
+}
+
 }  // namespace
 
 int cmd_calibrate(const Context& ctx, const std::vector<std::string>& words) {
   const Args args(words, {{"base", "candidates", "seeds", "name", "design-levels", "existing-levels", "probe-multiples",
                            "out", "report-md"},
                           {"wait", "cancel-on-interrupt"}});
-  expect_positionals(args.positionals(), 1, "EXPERIMENT (an experiment id or an experiment file)");
-  if (!args.value("base")) throw UsageError("--base JOB.json is required");
-  const std::string base_path = *args.value("base");
-  const nlohmann::json base = nlohmann::json::parse(read_text_file(base_path), nullptr, false);
-  if (base.is_discarded())
-    throw UsageError(base_path + " is not valid JSON (scree validate " + base_path + " shows where)");
-  nlohmann::json body = {{"base", base}};
+  // EXPERIMENT [EXPERIMENT2 ...], each with its --base in order: more than one is a joint fit.
+  const std::vector<std::string>& experiments = args.positionals();
+  const std::vector<std::string> bases = args.values("base");
+  if (experiments.empty()) throw UsageError("expected EXPERIMENT (an experiment id or an experiment file)");
+  if (bases.empty()) throw UsageError("--base JOB.json is required");
+  if (bases.size() != experiments.size())
+    throw UsageError("every EXPERIMENT needs its --base, in order (got " + std::to_string(experiments.size()) +
+                     " experiments and " + std::to_string(bases.size()) + " --base)");
+  nlohmann::json body = {{"base", base_spec_file(bases[0])}};
   if (const auto c = args.value("candidates")) body["candidates"] = split_comma_list(*c);
   if (args.value("seeds")) body["seeds"] = integer_option(args, "seeds");
   if (args.value("design-levels")) body["design_levels"] = integer_option(args, "design-levels");
@@ -176,7 +185,10 @@ int cmd_calibrate(const Context& ctx, const std::vector<std::string>& words) {
     body["probe_multiples"] = list;
   }
   if (const auto n = args.value("name")) body["name"] = *n;
-  body["experiment_id"] = std::stoll(experiment_arg(ctx, args.positionals()[0]));
+  body["experiment_id"] = std::stoll(experiment_arg(ctx, experiments[0]));
+  for (std::size_t k = 1; k < experiments.size(); ++k)
+    body["joint"].push_back(
+        {{"experiment_id", std::stoll(experiment_arg(ctx, experiments[k]))}, {"base", base_spec_file(bases[k])}});
   const nlohmann::json c = ctx.client().post_json("/v1/calibrations", body);
   const std::string id = std::to_string(c.value("id", 0LL));
   const Outputs outputs = outputs_of(args);

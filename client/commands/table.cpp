@@ -51,12 +51,14 @@ const std::vector<Command>& command_table() {
        "error.\n",
        cmd_compare},
       {"calibrate", "find the gap to an experiment, name the missing effect, calibrate it (on the server)",
-       "usage: scree calibrate EXPERIMENT --base JOB.json [--candidates a,b,...] [--seeds N] [--name N]\n"
+       "usage: scree calibrate EXPERIMENT --base JOB.json [EXPERIMENT2 --base JOB2.json ...]\n"
+       "                       [--candidates a,b,...] [--seeds N] [--name N]\n"
        "                       [--design-levels N] [--existing-levels N] [--probe-multiples m1,m2,...]\n"
        "                       [--wait] [--cancel-on-interrupt] [--out REPORT.json] [--report-md REPORT.md]\n\n"
        "Starts the discrepancy workflow (docs/calibration.md) on the server against EXPERIMENT (an\n"
        "experiment id, or an experiment file, which is stored first) with JOB.json as the baseline,\n"
-       "and prints the calibration id. Its simulations are jobs of the server's workers, cached by\n"
+       "and prints the calibration id. Several EXPERIMENTs, each with its --base in order, are one\n"
+       "joint fit (every candidate parameter shared). Its simulations are jobs of the server's workers, cached by\n"
        "spec and seed. --wait follows it (progress on stderr) and prints the verdict; --out and\n"
        "--report-md (which imply --wait) write the JSON report and the Markdown report with its\n"
        "SVG figures. Exit 4 when it fails or is cancelled; Ctrl-C leaves it running unless\n"

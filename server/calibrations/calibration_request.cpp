@@ -161,38 +161,92 @@ void default_noise_at(const json& body, calibrate::DefaultNoise& noise, FieldErr
   }
 }
 
-// /holdouts: at most 8 {experiment_id, base}, into `in.holdouts`; returns their normalised form.
-json holdouts_at(const json& body, const ExperimentLookup& lookup, CalibrationInputs& in, FieldErrors& errors) {
-  json holdouts = json::array();
-  const auto it = body.find("holdouts");
-  if (it == body.end()) return holdouts;
-  if (!it->is_array() || it->size() > 8) {
-    errors.push_back({"/holdouts", "must be an array of at most 8 {experiment_id, base}"});
-    return holdouts;
+// One {experiment_id, base} of a list: the stored experiment's id, its reading and the base spec.
+struct ExperimentAndBase {
+  std::int64_t experiment_id = 0;
+  calibrate::MeasuredExperiment experiment;
+  JobSpec base;
+};
+
+// /`key`: at most `most` {experiment_id, base}; errors at /key/k/...
+std::vector<ExperimentAndBase> experiments_and_bases_at(const json& body, const std::string& key, std::size_t most,
+                                                        const ExperimentLookup& lookup, FieldErrors& errors) {
+  std::vector<ExperimentAndBase> out;
+  const auto it = body.find(key);
+  if (it == body.end()) return out;
+  const std::string list_pointer = "/" + key;
+  if (!it->is_array() || it->size() > most) {
+    errors.push_back({list_pointer, "must be an array of at most " + std::to_string(most) + " {experiment_id, base}"});
+    return out;
   }
   for (std::size_t k = 0; k < it->size(); ++k) {
     const json& h = (*it)[k];
-    const std::string pointer = "/holdouts/" + std::to_string(k);
+    const std::string pointer = list_pointer + "/" + std::to_string(k);
     if (!h.is_object()) {
       errors.push_back({pointer, "must be an object {experiment_id, base}"});
       continue;
     }
-    for (const auto& [key, value] : h.items())
-      if (key != "experiment_id" && key != "base") errors.push_back({child_pointer(pointer, key), "unknown member"});
-    std::int64_t hid = 0;
-    auto e = experiment_at(h, "experiment_id", pointer + "/experiment_id", lookup, errors, hid);
+    for (const auto& [member, value] : h.items())
+      if (member != "experiment_id" && member != "base")
+        errors.push_back({child_pointer(pointer, member), "unknown member"});
+    ExperimentAndBase item;
+    auto e = experiment_at(h, "experiment_id", pointer + "/experiment_id", lookup, errors, item.experiment_id);
     auto s = spec_at(h, "base", pointer + "/base", errors);
     if (e && s) {
-      in.holdouts.push_back({*e, *s});
-      holdouts.push_back({{"experiment_id", hid}, {"base", to_json(*s)}});
+      item.experiment = std::move(*e);
+      item.base = std::move(*s);
+      out.push_back(std::move(item));
     }
   }
-  return holdouts;
+  return out;
+}
+
+json normalised_list(const std::vector<ExperimentAndBase>& items) {
+  json out = json::array();
+  for (const ExperimentAndBase& i : items)
+    out.push_back({{"experiment_id", i.experiment_id}, {"base", to_json(i.base)}});
+  return out;
+}
+
+// /holdouts: at most 8 {experiment_id, base}, into `in.holdouts`; returns their normalised form.
+json holdouts_at(const json& body, const ExperimentLookup& lookup, CalibrationInputs& in, FieldErrors& errors) {
+  const std::vector<ExperimentAndBase> items = experiments_and_bases_at(body, "holdouts", 8, lookup, errors);
+  for (const ExperimentAndBase& i : items) in.holdouts.push_back({i.experiment, i.base});
+  return normalised_list(items);
+}
+
+// /joint: at most 7 further {experiment_id, base} of one joint fit with the request's own
+// experiment and base, into `in.cases` (labelled "experiment-ID"); returns their normalised form.
+// A candidate parameter whose value differs from /base's is an error at /joint/k/base.
+// `first_ok`: the request's own experiment and base were read (else nothing is compared with them).
+json joint_at(const json& body, std::int64_t experiment_id, bool first_ok, const ExperimentLookup& lookup,
+              CalibrationInputs& in, FieldErrors& errors) {
+  const std::size_t errors_before = errors.size();
+  const std::vector<ExperimentAndBase> items = experiments_and_bases_at(body, "joint", 7, lookup, errors);
+  if (items.empty() || !first_ok || errors.size() != errors_before) return normalised_list(items);
+  std::vector<std::string> wanted = {"experiment-" + std::to_string(experiment_id)};
+  for (const ExperimentAndBase& i : items) wanted.push_back("experiment-" + std::to_string(i.experiment_id));
+  const std::vector<std::string> labels = calibrate::unique_case_labels(wanted);
+  std::vector<calibrate::CalibrationCase> cases = {{labels[0], in.experiment, in.base}};
+  for (std::size_t k = 0; k < items.size(); ++k) cases.push_back({labels[k + 1], items[k].experiment, items[k].base});
+  try {
+    calibrate::check_joint_cases(cases, calibrate::candidate_library());
+    in.cases = std::move(cases);
+  } catch (const InvalidInput& e) {
+    // "/cases/0/..." is the request's own base, "/cases/k/..." its /joint/k-1.
+    for (const FieldError& f : e.errors()) {
+      const std::size_t index_end = f.pointer.find('/', 7);
+      const std::size_t k = std::stoul(f.pointer.substr(7, index_end - 7));
+      const std::string rest = index_end == std::string::npos ? "" : f.pointer.substr(index_end);
+      errors.push_back({k == 0 ? rest : "/joint/" + std::to_string(k - 1) + rest, f.message});
+    }
+  }
+  return normalised_list(items);
 }
 
 // The request with every default written out.
 json normalised_request(const std::string& name, std::int64_t experiment_id, const CalibrationInputs& in,
-                        const json& holdouts) {
+                        const json& holdouts, const json& joint) {
   const calibrate::WorkflowOptions& o = in.options;
   return {{"name", name},
           {"experiment_id", experiment_id},
@@ -208,7 +262,8 @@ json normalised_request(const std::string& name, std::int64_t experiment_id, con
            {{"quantile_m", o.default_noise.quantile_m},
             {"runout_m", o.default_noise.runout_m},
             {"tail_percent", o.default_noise.tail_percent}}},
-          {"holdouts", holdouts}};
+          {"holdouts", holdouts},
+          {"joint", joint}};
 }
 
 Parsed parse(const json& body, const ExperimentLookup& lookup) {
@@ -229,15 +284,17 @@ Parsed parse(const json& body, const ExperimentLookup& lookup) {
                                               "design_levels",
                                               "existing_levels",
                                               "default_noise",
-                                              "holdouts"};
+                                              "holdouts",
+                                              "joint"};
   for (const auto& [key, value] : body.items())
     if (!known.contains(key)) errors.push_back({child_pointer("", key), "unknown member"});
 
   CalibrationInputs& in = p.inputs;
   std::int64_t experiment_id = 0;
-  if (auto e = experiment_at(body, "experiment_id", "/experiment_id", lookup, errors, experiment_id))
-    in.experiment = *e;
-  if (auto s = spec_at(body, "base", "/base", errors)) in.base = *s;
+  const auto experiment = experiment_at(body, "experiment_id", "/experiment_id", lookup, errors, experiment_id);
+  if (experiment) in.experiment = *experiment;
+  const auto base = spec_at(body, "base", "/base", errors);
+  if (base) in.base = *base;
   p.experiment_name = in.experiment.name;
   const std::string name = name_at(body, in.experiment, experiment_id, errors);
 
@@ -251,7 +308,8 @@ Parsed parse(const json& body, const ExperimentLookup& lookup) {
   probe_multiples_at(body, o.probe_multiples, errors);
   default_noise_at(body, o.default_noise, errors);
   const json holdouts = holdouts_at(body, lookup, in, errors);
-  if (errors.empty()) p.normalised = normalised_request(name, experiment_id, in, holdouts);
+  const json joint = joint_at(body, experiment_id, experiment && base, lookup, in, errors);
+  if (errors.empty()) p.normalised = normalised_request(name, experiment_id, in, holdouts, joint);
   return p;
 }
 

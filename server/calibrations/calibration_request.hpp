@@ -3,7 +3,8 @@
 // experiment_id (a stored experiment), base (a job spec), optional name, candidates (ids of the
 // candidate library; default all), seeds (2..32, default 6), first_seed, validation_seed,
 // probe_multiples, design_levels, existing_levels, default_noise {quantile_m, runout_m,
-// tail_percent} and holdouts [{experiment_id, base}] (held-out mixtures, predicted, never fitted).
+// tail_percent}, holdouts [{experiment_id, base}] (held-out mixtures, predicted, never fitted) and
+// joint [{experiment_id, base}] (further experiments of one joint fit, every candidate shared).
 // Errors carry JSON pointers into the body (/base/... for the engine validator's own pointers).
 #include <cstdint>
 #include <functional>
@@ -35,6 +36,9 @@ struct CalibrationInputs {
   JobSpec base;
   calibrate::WorkflowOptions options;
   std::vector<calibrate::HoldOut> holdouts;
+  // A joint fit (calibrate/joint_cases.hpp): every case, the first being experiment and base,
+  // labelled by the experiments' names; empty for a fit to one experiment.
+  std::vector<calibrate::CalibrationCase> cases;
 };
 // Throws InvalidInput when the request no longer parses (an experiment that is gone).
 CalibrationInputs calibration_inputs(const nlohmann::json& normalised, const ExperimentLookup& experiments);

@@ -107,7 +107,8 @@ void CalibrationRunner::run_one(const ClaimedCalibration& c) {
     in.options.on_stage = [&jobs](const std::string& stage) { jobs.stage(stage); };
     const calibrate::BatchSimulator sim = [&jobs](const std::vector<JobSpec>& specs) { return jobs.run(specs); };
     const calibrate::CalibrationReport report =
-        calibrate::run_calibration(in.experiment, in.base, sim, in.options, in.holdouts);
+        in.cases.empty() ? calibrate::run_calibration(in.experiment, in.base, sim, in.options, in.holdouts)
+                         : calibrate::run_calibration(in.cases, sim, in.options, in.holdouts);
     jobs.stage("report");
     const nlohmann::json doc = calibrate::to_json(report);
     const calibrate::MarkdownReport md = calibrate::render_markdown(report, "report");

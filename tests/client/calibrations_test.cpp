@@ -55,6 +55,22 @@ TEST_F(ClientCalibrations, BadInputIsAUsageErrorWithTheServersPointers) {
   const ClientRun base_error = client({"calibrate", exp, "--base", write_json(dir(), "bad.json", bad)});
   EXPECT_EQ(base_error.exit_code, 2);
   EXPECT_NE(base_error.err.find("\n  /base/run/end_time_s: "), std::string::npos) << base_error.err;
+  // A joint fit: every EXPERIMENT needs its --base; the second's errors carry /joint/0/...
+  const ClientRun unpaired = client({"calibrate", exp, exp, "--base", base});
+  EXPECT_EQ(unpaired.exit_code, 2);
+  EXPECT_NE(unpaired.err.find("every EXPERIMENT needs its --base"), std::string::npos) << unpaired.err;
+  const ClientRun joint_error =
+      client({"calibrate", exp, "4242", "--base", base, "--base", base, "--candidates", "rolling_resistance"});
+  EXPECT_EQ(joint_error.exit_code, 2);
+  EXPECT_NE(joint_error.err.find("\n  /joint/0/experiment_id: no experiment 4242"), std::string::npos)
+      << joint_error.err;
+  nlohmann::json other_friction = reduced_flume();
+  other_friction["contact"]["flow_base"]["friction"] = 0.31;
+  const ClientRun not_shared =
+      client({"calibrate", exp, exp, "--base", base, "--base", write_json(dir(), "other.json", other_friction),
+              "--candidates", "rolling_resistance"});
+  EXPECT_EQ(not_shared.exit_code, 2);
+  EXPECT_NE(not_shared.err.find("\n  /joint/0/base: base_friction"), std::string::npos) << not_shared.err;
   EXPECT_EQ(client({"calibration", "status", "x"}).exit_code, 2);
   EXPECT_EQ(client({"calibration", "status", "999"}).exit_code, 1);  // 404
   EXPECT_EQ(client({"calibration", "frobnicate"}).exit_code, 2);

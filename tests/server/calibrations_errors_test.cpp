@@ -104,6 +104,25 @@ TEST_F(CalibrationErrors, HoldOutPointers) {
   expect_rejected(body, "/holdouts/0/base/run/end_time_s");
 }
 
+TEST_F(CalibrationErrors, JointPointers) {
+  nlohmann::json body = request();
+  body["joint"] = "experiment 2";
+  expect_rejected(body, "/joint", "must be an array");
+  body["joint"] = {{{"experiment_id", 12345}, {"base", tiny_spec("second")}, {"weight", 2}}};
+  expect_rejected(body, "/joint/0/experiment_id", "no experiment 12345");
+  expect_rejected(body, "/joint/0/weight", "unknown member");
+  // A joint fit shares every candidate parameter: a second base that starts from another
+  // grain-base friction is refused at its own pointer, naming the parameter.
+  nlohmann::json other = tiny_spec("second");
+  other["contact"]["flow_base"]["friction"] = 0.33;
+  body["joint"] = {{{"experiment_id", experiment_id_}, {"base", tiny_spec("second")}},
+                   {{"experiment_id", experiment_id_}, {"base", other}}};
+  expect_rejected(body, "/joint/1/base", "base_friction");
+  body["joint"] = nlohmann::json::array();
+  for (int k = 0; k < 8; ++k) body["joint"].push_back({{"experiment_id", experiment_id_}, {"base", tiny_spec("x")}});
+  expect_rejected(body, "/joint", "at most 7");
+}
+
 TEST_F(CalibrationErrors, MalformedBodiesAndUnknownIds) {
   EXPECT_EQ(http(port(), "POST", "/v1/calibrations", "{", {{"Content-Type", "application/json"}}).status, 400);
   EXPECT_EQ(http(port(), "POST", "/v1/calibrations", "{}", {{"Content-Type", "text/plain"}}).status, 415);

@@ -117,6 +117,42 @@ TEST(CalibrationsApi, EndToEndThenAnIdenticalSecondCalibrationRunsNothingNew) {
   std::cout << "second calibration " << second << ": " << again["progress"].dump() << "\n";
 }
 
+// A joint fit (docs/calibration.md, "Joint fits"): two experiments share every candidate; each
+// case's simulations are jobs of their own (case k runs seed s as s + k * 1000000007), and the
+// report labels the cases by their experiment ids.
+TEST(CalibrationsApi, AJointFitOverTwoExperimentsRunsBothCasesAsJobs) {
+  TempDir dir;
+  ServerProcess server{{dir.path() / "joint.db", 2}};
+  const int port = server.port();
+  const long long first = measured_experiment(port);
+  const long long second = measured_experiment(port);
+  nlohmann::json request = small_request(first);
+  request["joint"] = {{{"experiment_id", second}, {"base", reduced_flume_spec()}}};
+  const HttpReply submitted = post_json(port, "/v1/calibrations", request);
+  ASSERT_EQ(submitted.status, 202) << submitted.body;
+  const long long id = submitted.json()["id"].get<long long>();
+  const nlohmann::json done = wait_for_calibration(port, id, kFinal);
+  ASSERT_EQ(done["status"], "succeeded") << done.dump();
+  EXPECT_EQ(done["experiment_id"], first);
+
+  const nlohmann::json r = http(port, "GET", "/v1/calibrations/" + std::to_string(id) + "/report").json();
+  ASSERT_EQ(r["provenance"]["cases"].size(), 2u) << r["provenance"].dump();
+  EXPECT_EQ(r["provenance"]["cases"][0]["label"], "experiment-" + std::to_string(first));
+  EXPECT_EQ(r["provenance"]["cases"][1]["label"], "experiment-" + std::to_string(second));
+  EXPECT_TRUE(kVerdicts.contains(r["verdict"]["kind"].get<std::string>())) << r["verdict"].dump();
+  // Both cases' runs are jobs: every seed of the first case has its partner in the second.
+  std::set<long long> seeds;
+  for (const auto& j : jobs_of(port, id)) {
+    ASSERT_EQ(j["status"], "succeeded") << j.dump();
+    const nlohmann::json job = http(port, "GET", "/v1/jobs/" + std::to_string(j["id"].get<long long>())).json();
+    seeds.insert(job["spec"]["run"]["seed"].get<long long>());
+  }
+  std::size_t paired = 0;
+  for (long long s : seeds) paired += s < 1000000007 && seeds.contains(s + 1000000007);
+  EXPECT_GT(paired, 0u);
+  EXPECT_EQ(2 * paired, seeds.size());
+}
+
 TEST(CalibrationsApi, CancelStopsTheCalibrationAndItsJobs) {
   TempDir dir;
   ServerProcess server{{dir.path() / "cancel.db", 1}};
