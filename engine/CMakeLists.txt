@@ -7,13 +7,17 @@ add_library(scree_engine
   contact/restitution_damping.cpp
   contact/pair_block_kernel.cpp
   geometry/wall.cpp
+  geometry/mesh_walls.cpp
+  geometry/mesh_io.cpp
   neighbor/cell_grid.cpp
   neighbor/pair_list.cpp
   neighbor/fixed_particle_index.cpp
+  neighbor/wall_index.cpp
   integrate/stable_timestep.cpp
   simulation/simulation.cpp
   simulation/simulation_snapshot.cpp
   simulation/contact_forces.cpp
+  simulation/wall_contact_features.cpp
 )
 # The vectorised contact kernel: sqrt that does not set errno and selects that may evaluate both
 # sides, so its loops vectorise. Neither option changes a computed value (IEEE operations either

@@ -10,6 +10,8 @@ add_executable(scree_engine_tests
   engine/simulation_test.cpp
   engine/pair_block_kernel_test.cpp
   engine/simulation_snapshot_test.cpp
+  engine/mesh_io_test.cpp
+  engine/mesh_wall_test.cpp
 )
 target_link_libraries(scree_engine_tests PRIVATE scree_engine GTest::gtest_main)
 target_include_directories(scree_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

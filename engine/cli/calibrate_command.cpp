@@ -138,7 +138,9 @@ std::optional<std::vector<calibrate::CalibrationCase>> read_cases(const Calibrat
     }
     calibrate::ExperimentParse experiment = calibrate::parse_experiment(*exp_doc);
     if (!experiment.experiment) print_problems(o.experiment_paths[k], "invalid", experiment.errors);
-    ParseResult base = parse_job_spec(*base_doc);
+    nlohmann::json base_json = *base_doc;
+    FieldErrors mesh_errors = inline_mesh_files(base_json, std::filesystem::path(o.base_paths[k]).parent_path());
+    ParseResult base = mesh_errors.empty() ? parse_job_spec(base_json) : ParseResult{std::nullopt, mesh_errors};
     if (!base.spec) print_problems(o.base_paths[k], "invalid", base.errors);
     if (!experiment.experiment || !base.spec) {
       ok = false;

@@ -74,16 +74,22 @@ FieldErrors Wall::validate(const std::string& pointer) const {
 }
 
 namespace {
-Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+// The point of segment ab closest to p, and its parameter t in [0, 1] (0: a, 1: b).
+Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b, double& t) {
   const Vec3 ab = b - a;
   const double len2 = ab.squaredNorm();
-  double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
+  t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
   t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
   return a + t * ab;
 }
 }  // namespace
 
 Vec3 Wall::closest_point(const Vec3& p) const {
+  WallFeature unused;
+  return closest_point(p, unused);
+}
+
+Vec3 Wall::closest_point(const Vec3& p, WallFeature& feature) const {
   const Vec3 projected = p - (p - vertex_[0]).dot(normal_) * normal_;
   bool inside = true;
   for (std::size_t k = 0; k < vertex_count_; ++k) {
@@ -92,15 +98,36 @@ Vec3 Wall::closest_point(const Vec3& p) const {
       break;
     }
   }
-  if (inside) return projected;
+  feature = WallFeature{};
+  if (inside) {
+    // A projection on the boundary (within round-off of the polygon's size) lies on that edge, or
+    // on the corner of two edges: it is the same point as the neighbouring polygon's.
+    int on_edges = 0;
+    std::size_t first_edge = 0, last_edge = 0;
+    for (std::size_t k = 0; k < vertex_count_; ++k) {
+      const double tolerance_m = 1e-9 * (vertex_[(k + 1) % vertex_count_] - vertex_[k]).norm();
+      if ((projected - vertex_[k]).dot(edge_inward_[k]) > tolerance_m) continue;
+      if (on_edges++ == 0) first_edge = k;
+      last_edge = k;
+    }
+    if (on_edges == 1) feature = {WallFeature::edge, static_cast<std::uint8_t>(first_edge)};
+    // Edges k and k + 1 meet at corner k + 1; edges 0 and n - 1 at corner 0.
+    if (on_edges >= 2)
+      feature = {WallFeature::vertex,
+                 static_cast<std::uint8_t>(first_edge == 0 && last_edge == vertex_count_ - 1 ? 0 : last_edge)};
+    return projected;
+  }
   Vec3 best = vertex_[0];
   double best_d2 = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < vertex_count_; ++k) {
-    const Vec3 c = closest_on_segment(p, vertex_[k], vertex_[(k + 1) % vertex_count_]);
+    double t = 0.0;
+    const Vec3 c = closest_on_segment(p, vertex_[k], vertex_[(k + 1) % vertex_count_], t);
     const double d2 = (p - c).squaredNorm();
     if (d2 < best_d2) {
       best_d2 = d2;
       best = c;
+      const auto index = static_cast<std::uint8_t>(t >= 1.0 ? (k + 1) % vertex_count_ : k);
+      feature = {t > 0.0 && t < 1.0 ? WallFeature::edge : WallFeature::vertex, index};
     }
   }
   return best;

@@ -13,6 +13,14 @@
 
 namespace scree {
 
+// Where on a polygon its closest point to a sphere's centre lies: inside the face, on edge k
+// (vertex k to k + 1), or at vertex k.
+struct WallFeature {
+  enum Kind : std::uint8_t { face, edge, vertex };
+  Kind kind = face;
+  std::uint8_t index = 0;
+};
+
 class Wall {
  public:
   // A triangle a, b, c.
@@ -26,6 +34,8 @@ class Wall {
   FieldErrors validate(const std::string& pointer) const;
 
   Vec3 closest_point(const Vec3& p) const;
+  // The same point, and the feature it lies on.
+  Vec3 closest_point(const Vec3& p, WallFeature& feature) const;
 
   std::size_t vertex_count() const { return vertex_count_; }
   const Vec3& vertex(std::size_t k) const { return vertex_[k]; }
@@ -47,6 +57,13 @@ class Wall {
   // Time (s, simulation clock) at which the wall disappears; +inf: never.
   double removal_time_s = std::numeric_limits<double>::infinity();
   std::string name;
+
+  // Walls of one connected surface (a triangle mesh) share a surface id and number their corners
+  // by the surface's vertex ids, so that a grain on an edge or a corner shared by several of them
+  // feels one contact, not one per polygon (simulation/wall_contact_features.hpp).
+  static constexpr std::uint32_t kNoSurface = 0xffffffffu;
+  std::uint32_t surface_id = kNoSurface;
+  std::array<std::uint32_t, 4> corner_id{};  // vertex ids of corners 0..vertex_count()-1
 
  private:
   Wall() = default;

@@ -5,6 +5,7 @@
 #include "core/rng.hpp"
 #include "flume/grain_generator.hpp"
 #include "flume/tank_filler.hpp"
+#include "geometry/mesh_walls.hpp"
 
 namespace scree {
 
@@ -45,6 +46,24 @@ InteractionParameters interaction_parameters(const InteractionSpec& s) {
 
 namespace {
 
+TriangleMesh triangle_mesh(const MeshSpec& spec) {
+  TriangleMesh mesh;
+  for (const auto& v : spec.vertices_m) mesh.vertices_m.emplace_back(v[0], v[1], v[2]);
+  mesh.triangles = spec.triangles;
+  return mesh;
+}
+
+// Grain-mesh contact of mesh k: contact.flow_wall with the mesh's own values where it gives them.
+InteractionParameters mesh_interaction(const JobSpec& spec, std::size_t k) {
+  const MeshContactSpec& c = spec.flume.meshes[k].contact;
+  InteractionParameters p = interaction_parameters(spec.contact.flow_wall);
+  p.friction = c.friction.value_or(p.friction);
+  p.rolling_friction = c.rolling_friction.value_or(p.rolling_friction);
+  p.restitution = c.restitution.value_or(p.restitution);
+  p.cohesion_energy_density_j_m3 = c.cohesion_energy_density_j_m3.value_or(p.cohesion_energy_density_j_m3);
+  return p;
+}
+
 // What a spec makes of the model, whatever the particles: materials, the contact table, the
 // simulation settings and the flume's geometry.
 struct ScenarioModel {
@@ -61,6 +80,10 @@ ScenarioModel scenario_model(const JobSpec& spec, std::size_t parallel_min_items
   // The gate is opened by the run (after settling), not by the clock.
   FlumeGeometry geometry = build_flume(spec.flume, base_material, wall_material);
   geometry.walls[geometry.gate_wall].removal_time_s = std::numeric_limits<double>::infinity();
+  // Mesh k: material wall_material + 1 + k, surface k (geometry/mesh_walls.hpp).
+  for (std::size_t k = 0; k < spec.flume.meshes.size(); ++k)
+    append_mesh_walls(triangle_mesh(spec.flume.meshes[k]), static_cast<std::uint16_t>(wall_material + 1 + k),
+                      static_cast<std::uint32_t>(k), spec.flume.meshes[k].name, geometry.walls);
   ScenarioModel m{{}, {}, {}, std::move(geometry)};
   for (const SpeciesSpec& s : spec.species) {
     const MaterialSpec& e = s.material ? *s.material : spec.material;
@@ -68,6 +91,8 @@ ScenarioModel scenario_model(const JobSpec& spec, std::size_t parallel_min_items
   }
   m.materials.push_back({"base", spec.material.youngs_modulus_pa, spec.material.poisson_ratio});
   m.materials.push_back({"wall", spec.material.youngs_modulus_pa, spec.material.poisson_ratio});
+  for (const MeshSpec& mesh : spec.flume.meshes)
+    m.materials.push_back({"mesh " + mesh.name, spec.material.youngs_modulus_pa, spec.material.poisson_ratio});
 
   const std::size_t n_materials = m.materials.size();
   m.table.assign(n_materials, std::vector<InteractionParameters>(n_materials));
@@ -80,6 +105,8 @@ ScenarioModel scenario_model(const JobSpec& spec, std::size_t parallel_min_items
         m.table[a][b] = interaction_parameters(spec.contact.flow_base);
       else if ((a_flow && b == wall_material) || (b_flow && a == wall_material))
         m.table[a][b] = interaction_parameters(spec.contact.flow_wall);
+      else if ((a_flow && b > wall_material) || (b_flow && a > wall_material))
+        m.table[a][b] = mesh_interaction(spec, (a_flow ? b : a) - wall_material - 1);
       else
         m.table[a][b] = interaction_parameters(spec.contact.flow_flow);  // base-wall, base-base: never evaluated
     }

@@ -78,7 +78,15 @@ void VtkSeriesWriter::write_static(const Simulation& sim) {
   for (const Wall& w : sim.walls()) out << (next += w.vertex_count()) << '\n';
   out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
   for (std::size_t k = 0; k < sim.walls().size(); ++k) out << "7\n";  // VTK_POLYGON
-  out << "</DataArray>\n</Cells>\n</Piece></UnstructuredGrid>\n</VTKFile>\n";
+  // Per face: the mesh it belongs to (flume.meshes index; -1 for the flume's own walls) and its
+  // material, to colour or threshold the meshes in ParaView.
+  out << "</DataArray>\n</Cells>\n<CellData Scalars=\"surface\">\n"
+      << "<DataArray type=\"Int32\" Name=\"surface\" format=\"ascii\">\n";
+  for (const Wall& w : sim.walls())
+    out << (w.surface_id == Wall::kNoSurface ? -1 : static_cast<long>(w.surface_id)) << '\n';
+  out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"material\" format=\"ascii\">\n";
+  for (const Wall& w : sim.walls()) out << w.material() << '\n';
+  out << "</DataArray>\n</CellData>\n</Piece></UnstructuredGrid>\n</VTKFile>\n";
 }
 
 void VtkSeriesWriter::write_frame(const Simulation& sim, double time_s, std::size_t frame) {

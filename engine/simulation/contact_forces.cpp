@@ -196,16 +196,22 @@ void Simulation::wall_forces(double history_dt, std::size_t first_particle, std:
   const Vec3* ve = eval_velocity_m_s_.data();
   const Vec3* we = eval_angular_velocity_rad_s_.data();
 
+  // First pass, per contact: the closest point and whether it touches.
+  auto locate = [&](std::size_t k) {
+    const std::uint32_t i = wall_contact_particle_[k];
+    const std::uint32_t w = wall_contact_wall_[k];
+    wall_counts_[k] = 0;
+    if (!wall_active_[w]) return;
+    wall_closest_m_[k] = walls_[w].closest_point(x[i], wall_feature_[k]);
+    const double dist2 = (x[i] - wall_closest_m_[k]).squaredNorm();
+    wall_counts_[k] = dist2 < r[i] * r[i] && dist2 != 0.0;
+  };
   auto wall_contact = [&](std::size_t k) {
     const std::uint32_t i = wall_contact_particle_[k];
     const std::uint32_t w = wall_contact_wall_[k];
     wall_force_n_[k].setZero();
     wall_torque_n_m_[k].setZero();
-    if (!wall_active_[w]) return;
-    const Wall& wall = walls_[w];
-    const Vec3 d = x[i] - wall.closest_point(x[i]);
-    const double dist2 = d.squaredNorm();
-    if (dist2 >= r[i] * r[i] || dist2 == 0.0) {
+    if (!wall_counts_[k]) {
       if (wall_touching_[k]) {
         wall_touching_[k] = 0;
         wall_history_[k] = ContactHistory{};
@@ -213,7 +219,9 @@ void Simulation::wall_forces(double history_dt, std::size_t first_particle, std:
       return;
     }
     wall_touching_[k] = 1;
-    const double dist = std::sqrt(dist2);
+    const Wall& wall = walls_[w];
+    const Vec3 d = x[i] - wall_closest_m_[k];
+    const double dist = std::sqrt(d.squaredNorm());
     const Vec3 n = d / dist;  // from the wall to the particle
     const double overlap = r[i] - dist;
     const double arm = dist;  // the contact point lies on the wall surface
@@ -236,8 +244,13 @@ void Simulation::wall_forces(double history_dt, std::size_t first_particle, std:
     wall_force_n_[k] = force_normal_n * n + ft;
     wall_torque_n_m_[k] = -arm * n.cross(ft) + roll;
   };
-  for (std::uint32_t k = wall_contact_start_[first_particle]; k < wall_contact_start_[end_particle]; ++k)
-    wall_contact(k);
+  for (std::size_t i = first_particle; i < end_particle; ++i) {
+    const std::uint32_t first = wall_contact_start_[i], end = wall_contact_start_[i + 1];
+    if (first == end) continue;
+    for (std::uint32_t k = first; k < end; ++k) locate(k);
+    if (surface_walls_ && end - first > 1) resolve_surface_contacts(first, end);
+    for (std::uint32_t k = first; k < end; ++k) wall_contact(k);
+  }
 }
 
 void Simulation::gather_forces(double half_kick_dt_s, std::size_t first_particle, std::size_t end_particle) {
@@ -373,6 +386,8 @@ double Simulation::contact_elastic_energy_j() const {
   for (std::size_t k = 0; k < wall_contact_particle_.size(); ++k) {
     const std::uint32_t i = wall_contact_particle_[k], w = wall_contact_wall_[k];
     if (!wall_active_[w]) continue;
+    // A repeat of another contact on the same surface stores no energy (wall_contact_features.cpp).
+    if (walls_[w].surface_id != Wall::kNoSurface && !wall_touching_[k]) continue;
     const double overlap = r[i] - (x[i] - walls_[w].closest_point(x[i])).norm();
     if (overlap <= 0.0) continue;
     const PairCoefficients& c = pairs_table_(mat[i], walls_[w].material());

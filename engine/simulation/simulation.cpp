@@ -42,6 +42,14 @@ Simulation::Simulation(SimulationSettings settings, std::vector<Material> materi
       wall_velocity_m_s_(walls_.size(), Vec3::Zero()),
       wall_moved_m_(walls_.size(), 0.0) {
   validate_inputs();
+  for (const Wall& w : walls_) surface_walls_ = surface_walls_ || w.surface_id != Wall::kNoSurface;
+  update_next_removal_time();
+}
+
+void Simulation::update_next_removal_time() {
+  next_removal_time_s_ = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < walls_.size(); ++k)
+    if (wall_active_[k]) next_removal_time_s_ = std::min(next_removal_time_s_, walls_[k].removal_time_s);
 }
 
 Simulation::Simulation(SimulationSettings settings, std::vector<Material> materials,
@@ -204,8 +212,11 @@ void Simulation::step() {
 bool Simulation::advance_clock_and_walls(double dt_s) {
   time_s_ += dt_s;
   ++steps_;
-  for (std::size_t k = 0; k < walls_.size(); ++k)
-    if (wall_active_[k] && time_s_ >= walls_[k].removal_time_s) remove_wall(k);
+  if (time_s_ >= next_removal_time_s_) {
+    for (std::size_t k = 0; k < walls_.size(); ++k)
+      if (wall_active_[k] && time_s_ >= walls_[k].removal_time_s) remove_wall(k);
+    update_next_removal_time();
+  }
   return walls_moving_ && move_walls(dt_s);
 }
 
@@ -281,32 +292,49 @@ void Simulation::build_lists(std::span<const Vec3> x) {
   assign_with_headroom(partner_force_n_, n_partner_slots, Vec3(Vec3::Zero()));
   assign_with_headroom(partner_torque_n_m_, n_partner_slots, Vec3(Vec3::Zero()));
 
-  // Wall candidates: walls within r + skin of each moving particle.
+  // Wall candidates: walls within r + skin of each moving particle, in increasing wall order.
   std::fill(wall_moved_m_.begin(), wall_moved_m_.end(), 0.0);
   const auto r = particles_.radius_m();
   wall_contact_start_.assign(nm + 1, 0);
   wall_contact_particle_.clear();
   wall_contact_wall_.clear();
+  const bool indexed = walls_.size() >= kWallIndexMinWalls;
+  if (indexed) {
+    double reach_max_m = 0.0;
+    for (std::size_t i = 0; i < nm; ++i) reach_max_m = std::max(reach_max_m, r[i] + skin_m_);
+    if (reach_max_m > wall_index_reach_m_) {
+      wall_index_.build(walls_, reach_max_m);
+      wall_index_reach_m_ = reach_max_m;
+    }
+  }
+  auto consider = [&](std::size_t i, std::size_t k, double reach) {
+    if (!wall_active_[k]) return;
+    const Wall& wall = walls_[k];
+    if ((x[i].array() < wall.aabb_min().array() - reach).any() ||
+        (x[i].array() > wall.aabb_max().array() + reach).any())
+      return;
+    if ((x[i] - wall.closest_point(x[i])).squaredNorm() < reach * reach) {
+      wall_contact_particle_.push_back(static_cast<std::uint32_t>(i));
+      wall_contact_wall_.push_back(static_cast<std::uint32_t>(k));
+    }
+  };
   for (std::size_t i = 0; i < nm; ++i) {
     const double reach = r[i] + skin_m_;
-    for (std::size_t k = 0; k < walls_.size(); ++k) {
-      if (!wall_active_[k]) continue;
-      const Wall& wall = walls_[k];
-      if ((x[i].array() < wall.aabb_min().array() - reach).any() ||
-          (x[i].array() > wall.aabb_max().array() + reach).any())
-        continue;
-      if ((x[i] - wall.closest_point(x[i])).squaredNorm() < reach * reach) {
-        wall_contact_particle_.push_back(static_cast<std::uint32_t>(i));
-        wall_contact_wall_.push_back(static_cast<std::uint32_t>(k));
-      }
+    if (indexed) {
+      for (const std::uint32_t k : wall_index_.candidates(x[i])) consider(i, k, reach);
+    } else {
+      for (std::size_t k = 0; k < walls_.size(); ++k) consider(i, k, reach);
     }
     wall_contact_start_[i + 1] = static_cast<std::uint32_t>(wall_contact_particle_.size());
   }
   const std::size_t nw = wall_contact_particle_.size();
-  for (auto* v : {&wall_force_n_, &wall_torque_n_m_}) {
+  for (auto* v : {&wall_force_n_, &wall_torque_n_m_, &wall_closest_m_}) {
     reserve_headroom(*v, nw);
     v->resize(nw);
   }
+  reserve_headroom(wall_feature_, nw);
+  wall_feature_.resize(nw);
+  assign_with_headroom(wall_counts_, nw, std::uint8_t{0});
   assign_with_headroom(wall_history_, nw, ContactHistory{});
   assign_with_headroom(wall_touching_, nw, std::uint8_t{0});
 }
@@ -374,6 +402,7 @@ Simulation::Simulation(SimulationSettings settings, std::vector<Material> materi
   steps_ = snap.steps;
   rebuilds_ = snap.rebuilds;
   wall_active_ = std::move(snap.wall_active);
+  update_next_removal_time();
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     walls_[w].place_vertex_slots({snap.wall_vertices_m[4 * w], snap.wall_vertices_m[4 * w + 1],
                                   snap.wall_vertices_m[4 * w + 2], snap.wall_vertices_m[4 * w + 3]});
@@ -414,6 +443,7 @@ bool Simulation::move_walls(double dt_s) {
     const Vec3 d = dt_s * wall_velocity_m_s_[k];
     walls_[k].translate(d);
     wall_moved_m_[k] += d.norm();
+    wall_index_reach_m_ = -1.0;
     rebuild = rebuild || wall_moved_m_[k] > 0.5 * skin_m_;
   }
   return rebuild;

@@ -12,6 +12,7 @@
 // standard scheme is kept as an option so tests can show the difference, and because it is
 // what LIGGGHTS 3.8's fix nve/sphere does (job spec run.integrator = "velocity_verlet").
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -24,6 +25,7 @@
 #include "integrate/air_drag.hpp"
 #include "neighbor/cell_grid.hpp"
 #include "neighbor/pair_list.hpp"
+#include "neighbor/wall_index.hpp"
 #include "particles/material.hpp"
 #include "particles/particle_store.hpp"
 #include "simulation/simulation_snapshot.hpp"
@@ -182,6 +184,12 @@ class Simulation {
   void pair_forces(double history_dt_s, std::size_t first_owner, std::size_t end_owner);
   template <class Rolling>
   void wall_forces(double history_dt_s, std::size_t first_particle, std::size_t end_particle);
+  // Wall contacts [first, end) of one particle on a connected surface: a contact that repeats
+  // another (the same shared edge or corner, or an edge or corner of a face it touches) stops
+  // counting, and a contact that starts counting takes over the history of one on the same
+  // surface that has just stopped (a grain sliding from one triangle onto the next).
+  void resolve_surface_contacts(std::uint32_t first, std::uint32_t end);
+  void update_next_removal_time();
   void gather_forces(double half_kick_dt_s, std::size_t first_particle, std::size_t end_particle);
   // Every per-step loop over the moving particles (the drift and the three stages of the forces)
   // splits them the same way: thread t of `threads` takes the contiguous particles
@@ -202,6 +210,13 @@ class Simulation {
   std::vector<Vec3> wall_velocity_m_s_;  // rigid translation of each wall (m/s)
   std::vector<double> wall_moved_m_;     // distance each wall moved since the last list build (m)
   bool walls_moving_ = false;            // any active wall with a non-zero velocity
+  bool surface_walls_ = false;           // any wall of a connected surface (Wall::surface_id)
+  double next_removal_time_s_ = std::numeric_limits<double>::infinity();  // earliest pending removal
+  // Many walls (a mesh): the wall candidates come from a spatial index, rebuilt when a wall has
+  // moved or the reach has grown; few walls: every wall is tested.
+  static constexpr std::size_t kWallIndexMinWalls = 32;
+  WallIndex wall_index_;
+  double wall_index_reach_m_ = -1.0;  // < 0: not built for the current wall positions
 
   double dt_s_ = 0.0;
   double skin_m_ = 0.0;
@@ -232,6 +247,12 @@ class Simulation {
   std::vector<ContactHistory> wall_history_;
   std::vector<std::uint8_t> wall_touching_;
   std::vector<Vec3> wall_force_n_, wall_torque_n_m_;
+  // Per wall contact, written by the first pass of wall_forces: the wall's closest point (m), its
+  // feature, and whether the contact counts this evaluation (touching, and not a repeat of
+  // another contact on the same surface).
+  std::vector<Vec3> wall_closest_m_;
+  std::vector<WallFeature> wall_feature_;
+  std::vector<std::uint8_t> wall_counts_;
 
   // Scratch of rebuild_neighbors and spatial_sort, kept between rebuilds so that a step
   // allocates nothing once the arrays have grown to the run's size.

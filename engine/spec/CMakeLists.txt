@@ -11,6 +11,7 @@ add_library(scree_spec
   json_fields.cpp
   species_json.cpp
   flume_json.cpp
+  mesh_json.cpp
   repose_json.cpp
   job_spec_parse.cpp
   model_preset.cpp

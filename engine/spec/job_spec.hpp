@@ -2,6 +2,7 @@
 // The job spec: one document that fully describes a debris-flow run (schemas/job.schema.json).
 // These structs are the validated, defaults-filled form; parse_job_spec() in job_spec_json.hpp
 // builds them from JSON. Defaults reproduce the source paper's setup (see docs/job-spec.md).
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -34,6 +35,37 @@ struct BaseSpec {
   bool operator==(const BaseSpec&) const = default;
 };
 
+struct InteractionSpec {
+  double friction = 0.5;
+  double rolling_friction = 0.2;
+  double restitution = 0.2;
+  // Cohesion sjkr energy density k (J/m^3): attractive F = k A while touching; 0 = off.
+  double cohesion_energy_density_j_m3 = 0.0;
+
+  bool operator==(const InteractionSpec&) const = default;
+};
+// A grain-mesh contact's parameters; each omitted member is contact.flow_wall's.
+struct MeshContactSpec {
+  std::optional<double> friction, rolling_friction, restitution, cohesion_energy_density_j_m3;
+
+  bool operator==(const MeshContactSpec&) const = default;
+};
+
+// A triangle-mesh wall in the flume's frame (docs/flume-geometry.md: x along the runout channel
+// from its start, y across, z up): a terrain patch, an obstacle, a barrier or a measuring plate.
+// Vertices and faces inline; scree-sim reads a "file" (STL, OBJ) into them before the spec is
+// parsed (spec/mesh_files.hpp). The faces of one mesh are one connected surface: a grain on a
+// shared edge or corner feels one contact.
+struct MeshSpec {
+  std::string name;
+  std::string role = "obstacle";  // "terrain", "obstacle", "barrier" or "plate": a label for outputs
+  std::vector<std::array<double, 3>> vertices_m;
+  std::vector<std::array<std::uint32_t, 3>> triangles;  // vertex indices from 0; normal (b - a) x (c - a)
+  MeshContactSpec contact;
+
+  bool operator==(const MeshSpec&) const = default;
+};
+
 struct FlumeSpec {
   double width_m = 0.35;
   double side_wall_height_m = 0.5;  // normal to the bed
@@ -41,6 +73,7 @@ struct FlumeSpec {
   // Ordered upstream to downstream. x = 0 at the start of the last segment (the runout channel).
   std::vector<SegmentSpec> segments = {{2.0, 38.3}, {1.5, 17.5}, {3.0, 0.0}};
   BaseSpec base;
+  std::vector<MeshSpec> meshes;  // triangle-mesh walls beside the flume's own; none by default
 
   bool operator==(const FlumeSpec&) const = default;
 };
@@ -73,16 +106,6 @@ struct SpeciesSpec {
   std::optional<MaterialSpec> material;  // overrides the job's elastic material for this species
 
   bool operator==(const SpeciesSpec&) const = default;
-};
-
-struct InteractionSpec {
-  double friction = 0.5;
-  double rolling_friction = 0.2;
-  double restitution = 0.2;
-  // Cohesion sjkr energy density k (J/m^3): attractive F = k A while touching; 0 = off.
-  double cohesion_energy_density_j_m3 = 0.0;
-
-  bool operator==(const InteractionSpec&) const = default;
 };
 
 struct ContactSpec {

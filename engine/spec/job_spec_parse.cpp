@@ -25,8 +25,6 @@ bool parse_material(const nlohmann::json* value, const std::string& pointer, Mat
   return r.usable() && modulus_ok && poisson_ok && errors.size() == errors_before;
 }
 
-namespace {
-
 void parse_interaction(const nlohmann::json* value, const std::string& pointer, InteractionSpec& interaction,
                        FieldErrors& errors) {
   ObjectReader r(value, pointer, errors);
@@ -36,6 +34,8 @@ void parse_interaction(const nlohmann::json* value, const std::string& pointer, 
   r.number("cohesion_energy_density_j_m3", interaction.cohesion_energy_density_j_m3, Bounds::non_negative());
   r.finish();
 }
+
+namespace {
 
 void parse_contact(const nlohmann::json* value, ContactSpec& contact, FieldErrors& errors) {
   ObjectReader r(value, "/contact", errors);

@@ -23,6 +23,16 @@ std::vector<SpeciesSpec> parse_species_list(const nlohmann::json* list, const Ma
 
 void parse_flume(const nlohmann::json* value, FlumeSpec& flume, FieldErrors& errors);
 
+// Contact parameters of a pair of materials ({friction, rolling_friction, restitution,
+// cohesion_energy_density_j_m3}; job_spec_parse.cpp).
+void parse_interaction(const nlohmann::json* value, const std::string& pointer, InteractionSpec& interaction,
+                       FieldErrors& errors);
+
+// The flume's triangle-mesh walls (mesh_json.cpp); `list` nullptr when absent.
+void parse_meshes(const nlohmann::json* list, const std::string& pointer, std::vector<MeshSpec>& meshes,
+                  FieldErrors& errors);
+nlohmann::json meshes_json(const std::vector<MeshSpec>& meshes);
+
 // A rough base ({kind, diameter_m}): the flume's and the repose plate's (flume_json.cpp).
 void parse_base(const nlohmann::json* value, const std::string& pointer, BaseSpec& base, FieldErrors& errors);
 

@@ -1,6 +1,7 @@
 // to_json: the full job document, every default written out, in the layout of
 // schemas/job.schema.json. A species' material appears only when it overrides the job's.
 #include "spec/job_spec_json.hpp"
+#include "spec/job_spec_sections.hpp"
 #include "spec/repose_json.hpp"
 
 namespace scree {
@@ -40,15 +41,19 @@ json species_json(const SpeciesSpec& s) {
 json flume_json(const FlumeSpec& f) {
   json segments = json::array();
   for (const auto& s : f.segments) segments.push_back({{"length_m", s.length_m}, {"angle_deg", s.angle_deg}});
-  return {{"width_m", f.width_m},
-          {"side_wall_height_m", f.side_wall_height_m},
-          {"segments", std::move(segments)},
-          {"tank",
-           {{"length_m", f.tank.length_m},
-            {"wall_height_m", f.tank.wall_height_m},
-            {"floor", f.tank.floor},
-            {"gate_open_time_s", f.tank.gate_open_time_s}}},
-          {"base", {{"kind", f.base.kind}, {"diameter_m", f.base.diameter_m}}}};
+  json out = {{"width_m", f.width_m},
+              {"side_wall_height_m", f.side_wall_height_m},
+              {"segments", std::move(segments)},
+              {"tank",
+               {{"length_m", f.tank.length_m},
+                {"wall_height_m", f.tank.wall_height_m},
+                {"floor", f.tank.floor},
+                {"gate_open_time_s", f.tank.gate_open_time_s}}},
+              {"base", {{"kind", f.base.kind}, {"diameter_m", f.base.diameter_m}}}};
+  // Only when there are meshes: the canonical form (and every hash of it) of a spec without them
+  // stays what it was.
+  if (!f.meshes.empty()) out["meshes"] = spec_json::meshes_json(f.meshes);
+  return out;
 }
 
 json at_rest_json(const AtRestSpec& a) {

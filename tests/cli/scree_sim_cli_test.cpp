@@ -69,6 +69,45 @@ TEST_F(ScreeSimCli, RunWritesResultAndExitsZero) {
   EXPECT_TRUE(fs::exists(vtk / "grains_000000.vtu"));
 }
 
+// A mesh wall from an STL file next to the spec (millimetres, scaled): read into the spec, echoed
+// inline in the result, drawn in walls.vtu; a missing or broken file is an error at its pointer.
+TEST_F(ScreeSimCli, AMeshFileNextToTheSpecIsReadIntoIt) {
+  write("dam.stl",
+        "solid dam\nfacet normal -1 0 0\nouter loop\nvertex 100 -60 -10\nvertex 100 60 -10\n"
+        "vertex 100 60 150\nendloop\nendfacet\nfacet normal -1 0 0\nouter loop\nvertex 100 -60 -10\n"
+        "vertex 100 60 150\nvertex 100 -60 150\nendloop\nendfacet\nendsolid dam\n");
+  nlohmann::json spec = nlohmann::json::parse(kTinyJob);
+  spec["flume"]["meshes"] = {{{"file", "dam.stl"}, {"scale", 0.001}, {"role", "barrier"}}};
+  const fs::path job = write("job.json", spec.dump());
+  const fs::path out = dir_ / "result.json", vtk = dir_ / "vtk";
+  const Outcome o = run("run " + job.string() + " --out " + out.string() + " --threads 1 --vtk " + vtk.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  std::ifstream in(out);
+  const nlohmann::json r = nlohmann::json::parse(in);
+  const nlohmann::json& mesh = r["spec"]["flume"]["meshes"][0];
+  EXPECT_EQ(mesh["name"], "dam");
+  EXPECT_EQ(mesh["vertices_m"].size(), 4u);  // welded: the two facets share an edge
+  EXPECT_EQ(mesh["triangles"].size(), 2u);
+  EXPECT_DOUBLE_EQ(mesh["vertices_m"][0][0].get<double>(), 0.1);
+  EXPECT_FALSE(mesh.contains("file"));
+  EXPECT_LT(r["runout"]["front_x_m"].get<double>(), 0.1 + 0.021);  // held behind the dam
+  std::ifstream walls(vtk / "walls.vtu");
+  std::stringstream text;
+  text << walls.rdbuf();
+  EXPECT_NE(text.str().find("Name=\"surface\""), std::string::npos);  // the dam's faces: surface 0
+
+  spec["flume"]["meshes"][0]["file"] = "nowhere.stl";
+  Outcome missing = run("validate " + write("missing.json", spec.dump()).string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("/flume/meshes/0/file: "), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("nowhere.stl: cannot open"), std::string::npos) << missing.output;
+  write("broken.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n");
+  spec["flume"]["meshes"][0]["file"] = "broken.obj";
+  Outcome broken = run("validate " + write("broken.json", spec.dump()).string());
+  EXPECT_EQ(broken.exit_code, 2);
+  EXPECT_NE(broken.output.find("line 3"), std::string::npos) << broken.output;
+}
+
 TEST_F(ScreeSimCli, ValidatePrintsTheCostEstimate) {
   const Outcome o = run("validate " + write("job.json", kTinyJob).string());
   ASSERT_EQ(o.exit_code, 0) << o.output;

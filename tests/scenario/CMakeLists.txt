@@ -9,3 +9,7 @@ target_link_libraries(scree_resume_tests PRIVATE scree_scenario scree_test_suppo
 gtest_discover_tests(scree_resume_tests DISCOVERY_TIMEOUT 60)
 target_include_directories(scree_scenario_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(scree_resume_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+add_executable(scree_mesh_flume_tests mesh_flume_test.cpp)
+target_link_libraries(scree_mesh_flume_tests PRIVATE scree_scenario GTest::gtest_main)
+target_include_directories(scree_mesh_flume_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+gtest_discover_tests(scree_mesh_flume_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,150 @@
+// The "flume.meshes" list: triangle-mesh walls with their vertices and faces inline, a role and
+// optional contact parameters (docs/job-spec.md, "flume.meshes").
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "spec/job_spec_sections.hpp"
+#include "spec/json_fields.hpp"
+
+namespace scree::spec_json {
+namespace {
+
+constexpr std::size_t kMaxMeshes = 64;
+constexpr std::size_t kMaxTriangles = 2'000'000;  // a 10^6-face terrain, twice over
+
+// |(b - a) x (c - a)| below round-off of the longest edge squared.
+bool zero_area(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  const double w[3] = {c[0] - b[0], c[1] - b[1], c[2] - b[2]};
+  const double longest2 = std::max({u[0] * u[0] + u[1] * u[1] + u[2] * u[2], v[0] * v[0] + v[1] * v[1] + v[2] * v[2],
+                                    w[0] * w[0] + w[1] * w[1] + w[2] * w[2]});
+  return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) <= 1e-12 * longest2;
+}
+
+void parse_vertices(const nlohmann::json& list, const std::string& pointer, MeshSpec& mesh, FieldErrors& errors) {
+  for (std::size_t v = 0; v < list.size(); ++v) {
+    const nlohmann::json& p = list[v];
+    bool ok = p.is_array() && p.size() == 3;
+    std::array<double, 3> xyz{};
+    for (std::size_t d = 0; ok && d < 3; ++d) {
+      ok = p[d].is_number() && std::isfinite(p[d].get<double>());
+      if (ok) xyz[d] = p[d].get<double>();
+    }
+    if (!ok) {
+      errors.push_back({child_pointer(pointer, v), "must be [x, y, z]: three finite numbers (m)"});
+      if (errors.size() > 20) return;
+      continue;
+    }
+    mesh.vertices_m.push_back(xyz);
+  }
+}
+
+void parse_triangles(const nlohmann::json& list, const std::string& pointer, std::size_t vertex_count, MeshSpec& mesh,
+                     FieldErrors& errors) {
+  if (list.empty() || list.size() > kMaxTriangles) {
+    errors.push_back({pointer, "must hold 1 to " + std::to_string(kMaxTriangles) + " triangles"});
+    return;
+  }
+  for (std::size_t t = 0; t < list.size(); ++t) {
+    const nlohmann::json& f = list[t];
+    bool ok = f.is_array() && f.size() == 3;
+    std::array<std::uint32_t, 3> abc{};
+    for (std::size_t k = 0; ok && k < 3; ++k) {
+      ok = f[k].is_number_unsigned() && f[k].get<std::uint64_t>() < vertex_count;
+      if (ok) abc[k] = static_cast<std::uint32_t>(f[k].get<std::uint64_t>());
+    }
+    ok = ok && abc[0] != abc[1] && abc[1] != abc[2] && abc[0] != abc[2];
+    if (ok && zero_area(mesh.vertices_m[abc[0]], mesh.vertices_m[abc[1]], mesh.vertices_m[abc[2]])) {
+      errors.push_back({child_pointer(pointer, t), "is degenerate: its three vertices lie on one line"});
+      continue;
+    }
+    if (!ok) {
+      errors.push_back({child_pointer(pointer, t), "must be [a, b, c]: three different vertex indices from 0 to " +
+                                                       std::to_string(vertex_count) + " - 1"});
+      if (errors.size() > 20) return;
+      continue;
+    }
+    mesh.triangles.push_back(abc);
+  }
+}
+
+void parse_mesh_contact(const nlohmann::json* value, const std::string& pointer, MeshContactSpec& contact,
+                        FieldErrors& errors) {
+  ObjectReader r(value, pointer, errors);
+  if (!r.usable() || value == nullptr) return;
+  const Bounds restitution{Bounds::Edge::exclusive, 0.0, Bounds::Edge::inclusive, 1.0};  // (0, 1]
+  auto read = [&](const char* key, std::optional<double>& out, Bounds bounds) {
+    if (!r.has(key)) return;
+    double v = 0.0;
+    if (r.number(key, v, bounds)) out = v;
+  };
+  read("friction", contact.friction, Bounds::non_negative());
+  read("rolling_friction", contact.rolling_friction, Bounds::non_negative());
+  read("restitution", contact.restitution, restitution);
+  read("cohesion_energy_density_j_m3", contact.cohesion_energy_density_j_m3, Bounds::non_negative());
+  r.finish();
+}
+
+MeshSpec parse_mesh(const nlohmann::json& value, const std::string& pointer, std::size_t index, FieldErrors& errors) {
+  ObjectReader r(&value, pointer, errors);
+  MeshSpec mesh;
+  mesh.name = "mesh " + std::to_string(index);
+  if (!r.usable()) return mesh;
+  if (r.string("name", mesh.name) && mesh.name.empty()) r.error("name", "must be a non-empty string");
+  r.choice("role", mesh.role, {"terrain", "obstacle", "barrier", "plate"});
+  if (r.has("file"))
+    r.error("file",
+            "a mesh file is read into vertices_m and triangles before the spec is parsed: scree-sim does this "
+            "for a spec file (a relative path from the spec's folder); a spec sent to the server must carry the mesh "
+            "inline");
+  r.child("file");
+  const nlohmann::json* vertices = r.array("vertices_m", Need::required);
+  const nlohmann::json* triangles = r.array("triangles", Need::required);
+  if (vertices) parse_vertices(*vertices, r.pointer_to("vertices_m"), mesh, errors);
+  if (vertices && triangles && mesh.vertices_m.size() == vertices->size())
+    parse_triangles(*triangles, r.pointer_to("triangles"), mesh.vertices_m.size(), mesh, errors);
+  parse_mesh_contact(r.child("contact"), r.pointer_to("contact"), mesh.contact, errors);
+  r.finish();
+  return mesh;
+}
+
+}  // namespace
+
+void parse_meshes(const nlohmann::json* list, const std::string& pointer, std::vector<MeshSpec>& meshes,
+                  FieldErrors& errors) {
+  meshes.clear();
+  if (list == nullptr) return;
+  if (list->size() > kMaxMeshes) {
+    errors.push_back({pointer, "must hold at most " + std::to_string(kMaxMeshes) + " meshes"});
+    return;
+  }
+  std::set<std::string> names;
+  for (std::size_t k = 0; k < list->size(); ++k) {
+    const std::string at = child_pointer(pointer, k);
+    MeshSpec mesh = parse_mesh((*list)[k], at, k, errors);
+    if (!names.insert(mesh.name).second) errors.push_back({at + "/name", "'" + mesh.name + "' names an earlier mesh"});
+    meshes.push_back(std::move(mesh));
+  }
+}
+
+nlohmann::json meshes_json(const std::vector<MeshSpec>& meshes) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const MeshSpec& m : meshes) {
+    nlohmann::json contact = nlohmann::json::object();
+    if (m.contact.friction) contact["friction"] = *m.contact.friction;
+    if (m.contact.rolling_friction) contact["rolling_friction"] = *m.contact.rolling_friction;
+    if (m.contact.restitution) contact["restitution"] = *m.contact.restitution;
+    if (m.contact.cohesion_energy_density_j_m3)
+      contact["cohesion_energy_density_j_m3"] = *m.contact.cohesion_energy_density_j_m3;
+    out.push_back({{"name", m.name},
+                   {"role", m.role},
+                   {"vertices_m", m.vertices_m},
+                   {"triangles", m.triangles},
+                   {"contact", std::move(contact)}});
+  }
+  return out;
+}
+
+}  // namespace scree::spec_json

@@ -1,0 +1,99 @@
+// Triangle-mesh walls in a flume job (flume.meshes): a barrier across the runout channel stops
+// the flow in front of it; the spec's mesh round-trips through JSON; bad meshes get pointers.
+#include <gtest/gtest.h>
+
+#include "scenario/flume_scenario.hpp"
+#include "scenario/run_flume_job.hpp"
+#include "scenario/tiny_flume.hpp"
+#include "spec/job_spec_json.hpp"
+
+namespace scree {
+namespace {
+
+using test::tiny_spec;
+
+// A vertical plate across the channel at x = x_m (two triangles, wider and taller than the flow).
+MeshSpec barrier(double x_m) {
+  MeshSpec m;
+  m.name = "check dam";
+  m.role = "barrier";
+  m.vertices_m = {{x_m, -0.07, -0.01}, {x_m, 0.07, -0.01}, {x_m, 0.07, 0.2}, {x_m, -0.07, 0.2}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  m.contact.friction = 0.3;
+  return m;
+}
+
+TEST(MeshFlume, ABarrierAcrossTheChannelHoldsTheFlowBehindIt) {
+  const ResultDocument free_run = run_flume_job(tiny_spec());
+  ASSERT_TRUE(free_run.runout);
+  const double barrier_x_m = 0.05;
+  ASSERT_GT(free_run.runout->front_x_m, barrier_x_m + 0.05) << "without the barrier the flow passes its place";
+  JobSpec spec = tiny_spec();
+  spec.flume.meshes = {barrier(barrier_x_m)};
+  const FlumeScenario scenario = build_flume_scenario(spec);
+  // The mesh's two faces follow the flume's own walls, on one surface, with their own material.
+  const std::vector<Wall>& walls = scenario.simulation.walls();
+  ASSERT_GE(walls.size(), 2u);
+  EXPECT_EQ(walls.back().surface_id, 0u);
+  EXPECT_EQ(walls.back().name, "check dam");
+  EXPECT_EQ(scenario.simulation.pair_table()(0, walls.back().material()).friction, 0.3);
+  const ResultDocument held = run_flume_job(spec);
+  ASSERT_TRUE(held.runout);
+  // No grain's centre beyond the plate (the front is a grain's leading edge: one diameter more).
+  EXPECT_LT(held.runout->front_x_m, barrier_x_m + 0.036);
+  EXPECT_LT(held.runout->front_x_m, free_run.runout->front_x_m - 0.05);
+  EXPECT_EQ(held.stats.particles_lost, 0u);
+}
+
+TEST(MeshFlume, TheMeshRoundTripsThroughTheSpecJson) {
+  JobSpec spec = tiny_spec();
+  spec.flume.meshes = {barrier(0.2)};
+  spec.flume.meshes[0].contact.restitution = 0.4;
+  const nlohmann::json j = to_json(spec);
+  EXPECT_EQ(j["flume"]["meshes"][0]["role"], "barrier");
+  EXPECT_EQ(j["flume"]["meshes"][0]["contact"].size(), 2u);  // friction, restitution: the rest is flow_wall's
+  ParseResult back = parse_job_spec(j);
+  ASSERT_TRUE(back.spec) << format_field_errors(back.errors);
+  EXPECT_EQ(back.spec->flume, spec.flume);
+  // Without meshes the document has no "meshes" member: older specs keep their canonical form.
+  EXPECT_FALSE(to_json(tiny_spec())["flume"].contains("meshes"));
+}
+
+TEST(MeshFlume, BadMeshesGetPointers) {
+  JobSpec spec = tiny_spec();
+  spec.flume.meshes = {barrier(0.2)};
+  const nlohmann::json good = to_json(spec);
+  auto first_error = [](const nlohmann::json& doc) {
+    const ParseResult r = parse_job_spec(doc);
+    return r.errors.empty() ? std::string("<none>") : r.errors.front().pointer + ": " + r.errors.front().message;
+  };
+  nlohmann::json bad = good;
+  bad["flume"]["meshes"][0]["triangles"][1] = {0, 2, 7};
+  EXPECT_EQ(first_error(bad).rfind("/flume/meshes/0/triangles/1: ", 0), 0u) << first_error(bad);
+  bad = good;
+  bad["flume"]["meshes"][0]["vertices_m"][3] = {0.2, 0.07, 0.2};  // on the line of vertices 1 and 2
+  bad["flume"]["meshes"][0]["vertices_m"][2] = {0.2, 0.07, 0.1};
+  bad["flume"]["meshes"][0]["vertices_m"][0] = {0.2, 0.07, 0.0};
+  EXPECT_NE(first_error(bad).find("degenerate"), std::string::npos) << first_error(bad);
+  bad = good;
+  bad["flume"]["meshes"][0]["vertices_m"][0] = {0.2, "north", 0.0};
+  EXPECT_EQ(first_error(bad).rfind("/flume/meshes/0/vertices_m/0: ", 0), 0u) << first_error(bad);
+  bad = good;
+  bad["flume"]["meshes"][0]["contact"]["restitution"] = 0.0;
+  EXPECT_EQ(first_error(bad).rfind("/flume/meshes/0/contact/restitution: ", 0), 0u) << first_error(bad);
+  bad = good;
+  bad["flume"]["meshes"][0]["file"] = "dam.stl";
+  EXPECT_NE(first_error(bad).find("/flume/meshes/0/file: a mesh file is read"), std::string::npos);
+  bad = good;
+  bad["flume"]["meshes"][0]["role"] = "wall";
+  EXPECT_EQ(first_error(bad).rfind("/flume/meshes/0/role: ", 0), 0u) << first_error(bad);
+  bad = good;
+  bad["flume"]["meshes"].push_back(good["flume"]["meshes"][0]);
+  EXPECT_EQ(first_error(bad).rfind("/flume/meshes/1/name: ", 0), 0u) << first_error(bad);
+  bad = good;
+  bad["flume"]["meshes"][0].erase("triangles");
+  EXPECT_EQ(first_error(bad).rfind("/flume/meshes/0/triangles: ", 0), 0u) << first_error(bad);
+}
+
+}  // namespace
+}  // namespace scree
