@@ -24,20 +24,24 @@ bool zero_area(const std::array<double, 3>& a, const std::array<double, 3>& b, c
 }
 
 void parse_vertices(const nlohmann::json& list, const std::string& pointer, MeshSpec& mesh, FieldErrors& errors) {
-  for (std::size_t v = 0; v < list.size(); ++v) {
+  for (std::size_t v = 0; v < list.size() && errors.size() <= 20; ++v) {
     const nlohmann::json& p = list[v];
-    bool ok = p.is_array() && p.size() == 3;
-    std::array<double, 3> xyz{};
-    for (std::size_t d = 0; ok && d < 3; ++d) {
-      ok = p[d].is_number() && std::isfinite(p[d].get<double>());
-      if (ok) xyz[d] = p[d].get<double>();
-    }
-    if (!ok) {
-      errors.push_back({child_pointer(pointer, v), "must be [x, y, z]: three finite numbers (m)"});
-      if (errors.size() > 20) return;
+    const std::string at = child_pointer(pointer, v);
+    if (!p.is_array() || p.size() != 3) {
+      errors.push_back({at, "must be [x, y, z]: three finite numbers (m)"});
       continue;
     }
-    mesh.vertices_m.push_back(xyz);
+    std::array<double, 3> xyz{};
+    bool ok = true;
+    for (std::size_t d = 0; d < 3; ++d) {
+      if (p[d].is_number() && std::isfinite(p[d].get<double>())) {
+        xyz[d] = p[d].get<double>();
+      } else {
+        errors.push_back({child_pointer(at, d), "must be a finite number (m)"});
+        ok = false;
+      }
+    }
+    if (ok) mesh.vertices_m.push_back(xyz);
   }
 }
 
@@ -47,26 +51,33 @@ void parse_triangles(const nlohmann::json& list, const std::string& pointer, std
     errors.push_back({pointer, "must hold 1 to " + std::to_string(kMaxTriangles) + " triangles"});
     return;
   }
-  for (std::size_t t = 0; t < list.size(); ++t) {
+  const std::string range = "a vertex index from 0 to " + std::to_string(vertex_count - 1);
+  for (std::size_t t = 0; t < list.size() && errors.size() <= 20; ++t) {
     const nlohmann::json& f = list[t];
-    bool ok = f.is_array() && f.size() == 3;
+    const std::string at = child_pointer(pointer, t);
+    if (!f.is_array() || f.size() != 3) {
+      errors.push_back({at, "must be [a, b, c]: three different vertex indices"});
+      continue;
+    }
     std::array<std::uint32_t, 3> abc{};
-    for (std::size_t k = 0; ok && k < 3; ++k) {
-      ok = f[k].is_number_unsigned() && f[k].get<std::uint64_t>() < vertex_count;
-      if (ok) abc[k] = static_cast<std::uint32_t>(f[k].get<std::uint64_t>());
+    bool ok = true;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (f[k].is_number_integer() && f[k].get<std::int64_t>() >= 0 &&
+          static_cast<std::uint64_t>(f[k].get<std::int64_t>()) < vertex_count) {
+        abc[k] = static_cast<std::uint32_t>(f[k].get<std::int64_t>());
+      } else {
+        errors.push_back({child_pointer(at, k), "must be " + range});
+        ok = false;
+      }
     }
-    ok = ok && abc[0] != abc[1] && abc[1] != abc[2] && abc[0] != abc[2];
-    if (ok && zero_area(mesh.vertices_m[abc[0]], mesh.vertices_m[abc[1]], mesh.vertices_m[abc[2]])) {
-      errors.push_back({child_pointer(pointer, t), "is degenerate: its three vertices lie on one line"});
-      continue;
+    if (!ok) continue;
+    if (abc[0] == abc[1] || abc[1] == abc[2] || abc[0] == abc[2]) {
+      errors.push_back({at, "must be three different vertex indices"});
+    } else if (zero_area(mesh.vertices_m[abc[0]], mesh.vertices_m[abc[1]], mesh.vertices_m[abc[2]])) {
+      errors.push_back({at, "is degenerate: its three vertices lie on one line"});
+    } else {
+      mesh.triangles.push_back(abc);
     }
-    if (!ok) {
-      errors.push_back({child_pointer(pointer, t), "must be [a, b, c]: three different vertex indices from 0 to " +
-                                                       std::to_string(vertex_count) + " - 1"});
-      if (errors.size() > 20) return;
-      continue;
-    }
-    mesh.triangles.push_back(abc);
   }
 }
 

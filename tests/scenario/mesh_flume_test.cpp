@@ -69,7 +69,7 @@ TEST(MeshFlume, BadMeshesGetPointers) {
   };
   nlohmann::json bad = good;
   bad["flume"]["meshes"][0]["triangles"][1] = {0, 2, 7};
-  EXPECT_EQ(first_error(bad).rfind("/flume/meshes/0/triangles/1: ", 0), 0u) << first_error(bad);
+  EXPECT_EQ(first_error(bad).rfind("/flume/meshes/0/triangles/1/2: ", 0), 0u) << first_error(bad);
   bad = good;
   bad["flume"]["meshes"][0]["vertices_m"][3] = {0.2, 0.07, 0.2};  // on the line of vertices 1 and 2
   bad["flume"]["meshes"][0]["vertices_m"][2] = {0.2, 0.07, 0.1};
@@ -77,7 +77,7 @@ TEST(MeshFlume, BadMeshesGetPointers) {
   EXPECT_NE(first_error(bad).find("degenerate"), std::string::npos) << first_error(bad);
   bad = good;
   bad["flume"]["meshes"][0]["vertices_m"][0] = {0.2, "north", 0.0};
-  EXPECT_EQ(first_error(bad).rfind("/flume/meshes/0/vertices_m/0: ", 0), 0u) << first_error(bad);
+  EXPECT_EQ(first_error(bad).rfind("/flume/meshes/0/vertices_m/0/1: ", 0), 0u) << first_error(bad);
   bad = good;
   bad["flume"]["meshes"][0]["contact"]["restitution"] = 0.0;
   EXPECT_EQ(first_error(bad).rfind("/flume/meshes/0/contact/restitution: ", 0), 0u) << first_error(bad);

@@ -114,15 +114,28 @@ TEST(JobSchema, DefaultsAreThoseOfTheStructs) {
   const ParseResult with_bare_segment = parse_job_spec(bare_segment);
   ASSERT_TRUE(with_bare_segment.spec.has_value());
   const json segment_doc = to_json(*with_bare_segment.spec);
-  // Optional fields without a fixed default: conditional on the distribution, or inherited.
-  const std::set<std::string> no_fixed_default = {"/species/*/diameter_min_m", "/species/*/diameter_max_m",
-                                                  "/species/*/material/youngs_modulus_pa",
-                                                  "/species/*/material/poisson_ratio"};
+  // A mesh's own defaults show on a bare mesh.
+  json bare_mesh = test::minimal_doc();
+  bare_mesh["flume"]["meshes"] =
+      json::parse(R"([{"vertices_m": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]]}])");
+  const ParseResult with_bare_mesh = parse_job_spec(bare_mesh);
+  ASSERT_TRUE(with_bare_mesh.spec.has_value()) << format_field_errors(with_bare_mesh.errors);
+  const json mesh_doc = to_json(*with_bare_mesh.spec);
+  // Optional fields without a fixed default: conditional on the distribution, or inherited (a
+  // species' material from the job's, a mesh's contact from flow_wall), or numbered; the meshes
+  // list is left out of to_json when empty (older specs keep their canonical form).
+  const std::set<std::string> no_fixed_default = {
+      "/species/*/diameter_min_m",           "/flume/meshes",
+      "/species/*/diameter_max_m",           "/species/*/material/youngs_modulus_pa",
+      "/species/*/material/poisson_ratio",   "/flume/meshes/*/name",
+      "/flume/meshes/*/contact/friction",    "/flume/meshes/*/contact/rolling_friction",
+      "/flume/meshes/*/contact/restitution", "/flume/meshes/*/contact/cohesion_energy_density_j_m3"};
   int compared = 0;
   for (const auto& f : schema_fields()) {
     if (f.is_item || f.pattern.empty()) continue;
     if (f.node.contains("default")) {
       const json& d = f.pattern.rfind("/flume/segments/*/", 0) == 0 ? segment_doc
+                      : f.pattern.rfind("/flume/meshes/*/", 0) == 0 ? mesh_doc
                       : f.pattern.rfind("/repose", 0) == 0          ? repose_doc
                                                                     : doc;
       ASSERT_TRUE(d.contains(json::json_pointer(f.pointer))) << f.pattern;

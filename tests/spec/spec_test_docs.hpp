@@ -28,6 +28,13 @@ inline JobSpec full_spec() {
   spec.flume.segments = {{1.8, 35.0}, {2.5, 0.0}};
   spec.flume.tank = {0.6, 0.9, "horizontal", 0.25};
   spec.flume.base = {"flat", 0.012};
+  MeshSpec dam;
+  dam.name = "dam";
+  dam.role = "barrier";
+  dam.vertices_m = {{1.0, -0.2, -0.01}, {1.0, 0.2, -0.01}, {1.0, 0.2, 0.3}, {1.0, -0.2, 0.3}};
+  dam.triangles = {{0, 1, 2}, {0, 2, 3}};
+  dam.contact = {0.4, 0.1, 0.3, 1000.0};
+  spec.flume.meshes = {dam};
   spec.material = {2e9, 0.3};
   SpeciesSpec large;
   large.name = "large";
