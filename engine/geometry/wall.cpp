@@ -84,12 +84,12 @@ Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b, double& t) 
 }
 }  // namespace
 
-Vec3 Wall::closest_point(const Vec3& p) const {
-  WallFeature unused;
-  return closest_point(p, unused);
-}
+Vec3 Wall::closest_point(const Vec3& p) const { return closest<false>(p, nullptr); }
 
-Vec3 Wall::closest_point(const Vec3& p, WallFeature& feature) const {
+Vec3 Wall::closest_point(const Vec3& p, WallFeature& feature) const { return closest<true>(p, &feature); }
+
+template <bool WithFeature>
+Vec3 Wall::closest(const Vec3& p, WallFeature* feature) const {
   const Vec3 projected = p - (p - vertex_[0]).dot(normal_) * normal_;
   bool inside = true;
   for (std::size_t k = 0; k < vertex_count_; ++k) {
@@ -98,7 +98,8 @@ Vec3 Wall::closest_point(const Vec3& p, WallFeature& feature) const {
       break;
     }
   }
-  feature = WallFeature{};
+  if constexpr (WithFeature) *feature = WallFeature{};
+  if (inside && !WithFeature) return projected;
   if (inside) {
     // A projection on the boundary (within round-off of the polygon's size) lies on that edge, or
     // on the corner of two edges: it is the same point as the neighbouring polygon's.
@@ -110,11 +111,11 @@ Vec3 Wall::closest_point(const Vec3& p, WallFeature& feature) const {
       if (on_edges++ == 0) first_edge = k;
       last_edge = k;
     }
-    if (on_edges == 1) feature = {WallFeature::edge, static_cast<std::uint8_t>(first_edge)};
+    if (on_edges == 1) *feature = {WallFeature::edge, static_cast<std::uint8_t>(first_edge)};
     // Edges k and k + 1 meet at corner k + 1; edges 0 and n - 1 at corner 0.
     if (on_edges >= 2)
-      feature = {WallFeature::vertex,
-                 static_cast<std::uint8_t>(first_edge == 0 && last_edge == vertex_count_ - 1 ? 0 : last_edge)};
+      *feature = {WallFeature::vertex,
+                  static_cast<std::uint8_t>(first_edge == 0 && last_edge == vertex_count_ - 1 ? 0 : last_edge)};
     return projected;
   }
   Vec3 best = vertex_[0];
@@ -126,8 +127,10 @@ Vec3 Wall::closest_point(const Vec3& p, WallFeature& feature) const {
     if (d2 < best_d2) {
       best_d2 = d2;
       best = c;
-      const auto index = static_cast<std::uint8_t>(t >= 1.0 ? (k + 1) % vertex_count_ : k);
-      feature = {t > 0.0 && t < 1.0 ? WallFeature::edge : WallFeature::vertex, index};
+      if constexpr (WithFeature) {
+        const auto index = static_cast<std::uint8_t>(t >= 1.0 ? (k + 1) % vertex_count_ : k);
+        *feature = {t > 0.0 && t < 1.0 ? WallFeature::edge : WallFeature::vertex, index};
+      }
     }
   }
   return best;

@@ -67,6 +67,8 @@ class Wall {
 
  private:
   Wall() = default;
+  template <bool WithFeature>
+  Vec3 closest(const Vec3& p, WallFeature* feature) const;
   // The first `count` of `slots` are the polygon's vertices (a triangle repeats its last).
   static Wall polygon(const std::array<Vec3, 4>& slots, std::size_t count, std::uint16_t material);
   void finish();

@@ -202,7 +202,9 @@ void Simulation::wall_forces(double history_dt, std::size_t first_particle, std:
     const std::uint32_t w = wall_contact_wall_[k];
     wall_counts_[k] = 0;
     if (!wall_active_[w]) return;
-    wall_closest_m_[k] = walls_[w].closest_point(x[i], wall_feature_[k]);
+    // The feature (face, edge, corner) matters only on a connected surface.
+    wall_closest_m_[k] = walls_[w].surface_id == Wall::kNoSurface ? walls_[w].closest_point(x[i])
+                                                                  : walls_[w].closest_point(x[i], wall_feature_[k]);
     const double dist2 = (x[i] - wall_closest_m_[k]).squaredNorm();
     wall_counts_[k] = dist2 < r[i] * r[i] && dist2 != 0.0;
   };

@@ -40,7 +40,8 @@ Simulation::Simulation(SimulationSettings settings, std::vector<Material> materi
       walls_(std::move(walls)),
       wall_active_(walls_.size(), 1),
       wall_velocity_m_s_(walls_.size(), Vec3::Zero()),
-      wall_moved_m_(walls_.size(), 0.0) {
+      wall_moved_m_(walls_.size(), 0.0),
+      wall_moved_since_index_m_(walls_.size(), 0.0) {
   validate_inputs();
   for (const Wall& w : walls_) surface_walls_ = surface_walls_ || w.surface_id != Wall::kNoSurface;
   update_next_removal_time();
@@ -302,9 +303,13 @@ void Simulation::build_lists(std::span<const Vec3> x) {
   if (indexed) {
     double reach_max_m = 0.0;
     for (std::size_t i = 0; i < nm; ++i) reach_max_m = std::max(reach_max_m, r[i] + skin_m_);
-    if (reach_max_m > wall_index_reach_m_) {
-      wall_index_.build(walls_, reach_max_m);
-      wall_index_reach_m_ = reach_max_m;
+    // Built with a margin of half the reach, the index stays valid until a wall has moved that far
+    // (a lifted cylinder is indexed again every few list builds, not at each).
+    if (reach_max_m + wall_index_moved_m_ > wall_index_reach_m_) {
+      wall_index_reach_m_ = 1.5 * reach_max_m;
+      wall_index_.build(walls_, wall_index_reach_m_);
+      wall_index_moved_m_ = 0.0;
+      std::fill(wall_moved_since_index_m_.begin(), wall_moved_since_index_m_.end(), 0.0);
     }
   }
   auto consider = [&](std::size_t i, std::size_t k, double reach) {
@@ -443,7 +448,7 @@ bool Simulation::move_walls(double dt_s) {
     const Vec3 d = dt_s * wall_velocity_m_s_[k];
     walls_[k].translate(d);
     wall_moved_m_[k] += d.norm();
-    wall_index_reach_m_ = -1.0;
+    wall_index_moved_m_ = std::max(wall_index_moved_m_, wall_moved_since_index_m_[k] += d.norm());
     rebuild = rebuild || wall_moved_m_[k] > 0.5 * skin_m_;
   }
   return rebuild;

@@ -216,7 +216,9 @@ class Simulation {
   // moved or the reach has grown; few walls: every wall is tested.
   static constexpr std::size_t kWallIndexMinWalls = 32;
   WallIndex wall_index_;
-  double wall_index_reach_m_ = -1.0;  // < 0: not built for the current wall positions
+  double wall_index_reach_m_ = -1.0;  // the reach the index was built for (< 0: not built)
+  double wall_index_moved_m_ = 0.0;   // farthest any wall has moved since the index was built
+  std::vector<double> wall_moved_since_index_m_;
 
   double dt_s_ = 0.0;
   double skin_m_ = 0.0;
