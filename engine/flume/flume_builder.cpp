@@ -35,8 +35,8 @@ FlumeGeometry build_flume(const FlumeSpec& spec, std::uint16_t base_material, st
   std::vector<ParticleInit> base;
   if (particle_base) base = build_base_lattice(profile, spec.base.diameter_m, base_material, base_density_kg_m3);
 
-  return FlumeGeometry{std::move(walls.walls), walls.gate_wall, std::move(base), std::move(profile), tank,
-                       walls.back_wall};
+  return FlumeGeometry{
+      std::move(walls.walls), walls.gate_wall, std::move(base), std::move(profile), tank, walls.back_wall, {}};
 }
 
 }  // namespace scree

@@ -22,6 +22,8 @@ struct FlumeGeometry {
   FlumeProfile profile;
   TankRegion tank;
   std::size_t back_wall = 0;  // index in walls
+  // Mesh k (flume.meshes) is walls [mesh_first_wall[k], mesh_first_wall[k + 1]); set by the scenario.
+  std::vector<std::size_t> mesh_first_wall;
 };
 
 // Base spheres and bed walls get base_material (the bed wall stays under the spheres as a safety

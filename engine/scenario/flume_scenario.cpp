@@ -81,9 +81,12 @@ ScenarioModel scenario_model(const JobSpec& spec, std::size_t parallel_min_items
   FlumeGeometry geometry = build_flume(spec.flume, base_material, wall_material);
   geometry.walls[geometry.gate_wall].removal_time_s = std::numeric_limits<double>::infinity();
   // Mesh k: material wall_material + 1 + k, surface k (geometry/mesh_walls.hpp).
-  for (std::size_t k = 0; k < spec.flume.meshes.size(); ++k)
+  geometry.mesh_first_wall = {geometry.walls.size()};
+  for (std::size_t k = 0; k < spec.flume.meshes.size(); ++k) {
     append_mesh_walls(triangle_mesh(spec.flume.meshes[k]), static_cast<std::uint16_t>(wall_material + 1 + k),
                       static_cast<std::uint32_t>(k), spec.flume.meshes[k].name, geometry.walls);
+    geometry.mesh_first_wall.push_back(geometry.walls.size());
+  }
   ScenarioModel m{{}, {}, {}, std::move(geometry)};
   for (const SpeciesSpec& s : spec.species) {
     const MaterialSpec& e = s.material ? *s.material : spec.material;

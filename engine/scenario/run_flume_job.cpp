@@ -2,8 +2,11 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "core/durable_file.hpp"
 #include "core/version.hpp"
@@ -169,6 +172,39 @@ class FlumeRun {
       scenario_.simulation.remove_wall(scenario_.geometry.gate_wall);
       progress_.gate_open = true;
     }
+    apply_mesh_schedule(flow_time_s);
+  }
+
+  // The meshes' motion and removal at flow time t (idempotent: a resumed run applies it again).
+  void apply_mesh_schedule(double flow_time_s) {
+    Simulation& sim = scenario_.simulation;
+    const std::vector<std::size_t>& first = scenario_.geometry.mesh_first_wall;
+    for (std::size_t k = 0; k < spec_.flume.meshes.size(); ++k) {
+      const MeshSpec& m = spec_.flume.meshes[k];
+      const bool removed = m.removal_time_s && flow_time_s >= *m.removal_time_s - 1e-12;
+      const bool moving = !removed && flow_time_s >= m.motion_start_s - 1e-12 &&
+                          (!m.motion_end_s || flow_time_s < *m.motion_end_s - 1e-12);
+      const Vec3 v = moving ? Vec3(m.velocity_m_s[0], m.velocity_m_s[1], m.velocity_m_s[2]) : Vec3::Zero();
+      for (std::size_t w = first[k]; w < first[k + 1]; ++w) {
+        if (removed) sim.remove_wall(w);
+        if (sim.wall_active(w) && sim.wall_velocity_m_s(w) != v) sim.set_wall_velocity(w, v);
+      }
+    }
+  }
+
+  // The earliest gate or mesh event after flow time t (+inf: none), so that steps stop on it.
+  double next_event_after(double flow_time_s) const {
+    double next = std::numeric_limits<double>::infinity();
+    auto consider = [&](double t) {
+      if (t > flow_time_s + 1e-12) next = std::min(next, t);
+    };
+    if (!progress_.gate_open) consider(spec_.flume.tank.gate_open_time_s);
+    for (const MeshSpec& m : spec_.flume.meshes) {
+      if (m.velocity_m_s != std::array<double, 3>{0.0, 0.0, 0.0}) consider(m.motion_start_s);
+      if (m.motion_end_s) consider(*m.motion_end_s);
+      if (m.removal_time_s) consider(*m.removal_time_s);
+    }
+    return next;
   }
 
   // 2. The flow: the gate opens at t = gate_open_time_s; one row of the series per output time.
@@ -185,8 +221,7 @@ class FlumeRun {
       while (sim.time_s() - t0 < t_out - 1e-12) {
         const double t_now = sim.time_s() - t0;
         open_gate_if_due(t_now);
-        double target = std::min(t_out, t_now + kCheckIntervalS);
-        if (!progress_.gate_open) target = std::min(target, spec_.flume.tank.gate_open_time_s);
+        const double target = std::min({t_out, t_now + kCheckIntervalS, next_event_after(t_now)});
         advance(t0 + target);
         if (!reporter_.report(sim, "flowing", sim.time_s() - t0, end,
                               kSettleShare + (1 - kSettleShare) * (sim.time_s() - t0) / end, moving_steps_))

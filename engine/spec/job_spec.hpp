@@ -62,6 +62,13 @@ struct MeshSpec {
   std::vector<std::array<double, 3>> vertices_m;
   std::vector<std::array<std::uint32_t, 3>> triangles;  // vertex indices from 0; normal (b - a) x (c - a)
   MeshContactSpec contact;
+  // Rigid motion on the flow clock (t = 0 when settling ends, as tank.gate_open_time_s): the mesh
+  // translates at velocity_m_s from motion_start_s until motion_end_s (absent: to the end of the
+  // run); removal_time_s takes it away (a barrier pulled out; absent: never). Static while settling.
+  std::array<double, 3> velocity_m_s{0.0, 0.0, 0.0};
+  double motion_start_s = 0.0;
+  std::optional<double> motion_end_s;
+  std::optional<double> removal_time_s;
 
   bool operator==(const MeshSpec&) const = default;
 };

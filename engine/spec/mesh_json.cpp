@@ -98,6 +98,36 @@ void parse_mesh_contact(const nlohmann::json* value, const std::string& pointer,
   r.finish();
 }
 
+// velocity_m_s, motion_start_s, motion_end_s (> motion_start_s), removal_time_s.
+void parse_mesh_schedule(ObjectReader& r, MeshSpec& mesh) {
+  if (const nlohmann::json* v = r.child("velocity_m_s")) {
+    if (!v->is_array() || v->size() != 3) {
+      r.error("velocity_m_s", "must be [vx, vy, vz]: three finite numbers (m/s)");
+    } else {
+      for (std::size_t d = 0; d < 3; ++d) {
+        if ((*v)[d].is_number() && std::isfinite((*v)[d].get<double>()))
+          mesh.velocity_m_s[d] = (*v)[d].get<double>();
+        else
+          r.errors().push_back({child_pointer(r.pointer_to("velocity_m_s"), d), "must be a finite number (m/s)"});
+      }
+    }
+  }
+  r.number("motion_start_s", mesh.motion_start_s, Bounds::non_negative());
+  if (r.has("motion_end_s")) {
+    double end_s = 0.0;
+    if (r.number("motion_end_s", end_s, Bounds::non_negative())) {
+      if (end_s <= mesh.motion_start_s)
+        r.error("motion_start_s", "must be earlier than motion_end_s (" + format_number(end_s) + " s)");
+      else
+        mesh.motion_end_s = end_s;
+    }
+  }
+  if (r.has("removal_time_s")) {
+    double removal_s = 0.0;
+    if (r.number("removal_time_s", removal_s, Bounds::non_negative())) mesh.removal_time_s = removal_s;
+  }
+}
+
 MeshSpec parse_mesh(const nlohmann::json& value, const std::string& pointer, std::size_t index, FieldErrors& errors) {
   ObjectReader r(&value, pointer, errors);
   MeshSpec mesh;
@@ -117,6 +147,7 @@ MeshSpec parse_mesh(const nlohmann::json& value, const std::string& pointer, std
   if (vertices && triangles && mesh.vertices_m.size() == vertices->size())
     parse_triangles(*triangles, r.pointer_to("triangles"), mesh.vertices_m.size(), mesh, errors);
   parse_mesh_contact(r.child("contact"), r.pointer_to("contact"), mesh.contact, errors);
+  parse_mesh_schedule(r, mesh);
   r.finish();
   return mesh;
 }
@@ -149,11 +180,16 @@ nlohmann::json meshes_json(const std::vector<MeshSpec>& meshes) {
     if (m.contact.restitution) contact["restitution"] = *m.contact.restitution;
     if (m.contact.cohesion_energy_density_j_m3)
       contact["cohesion_energy_density_j_m3"] = *m.contact.cohesion_energy_density_j_m3;
-    out.push_back({{"name", m.name},
-                   {"role", m.role},
-                   {"vertices_m", m.vertices_m},
-                   {"triangles", m.triangles},
-                   {"contact", std::move(contact)}});
+    nlohmann::json mesh = {{"name", m.name},
+                           {"role", m.role},
+                           {"vertices_m", m.vertices_m},
+                           {"triangles", m.triangles},
+                           {"contact", std::move(contact)},
+                           {"velocity_m_s", m.velocity_m_s},
+                           {"motion_start_s", m.motion_start_s}};
+    if (m.motion_end_s) mesh["motion_end_s"] = *m.motion_end_s;
+    if (m.removal_time_s) mesh["removal_time_s"] = *m.removal_time_s;
+    out.push_back(std::move(mesh));
   }
   return out;
 }

@@ -45,6 +45,28 @@ TEST(MeshFlume, ABarrierAcrossTheChannelHoldsTheFlowBehindIt) {
   EXPECT_EQ(held.stats.particles_lost, 0u);
 }
 
+// A check dam pulled out, or lifted like a gate, lets the flow on: the held deposit moves past it.
+TEST(MeshFlume, ABarrierRemovedOrLiftedDuringTheFlowLetsItPass) {
+  const double barrier_x_m = 0.05;
+  JobSpec removed = tiny_spec();
+  removed.flume.meshes = {barrier(barrier_x_m)};
+  removed.flume.meshes[0].removal_time_s = 0.15;
+  JobSpec lifted = tiny_spec();
+  lifted.flume.meshes = {barrier(barrier_x_m)};
+  lifted.flume.meshes[0].velocity_m_s = {0.0, 0.0, 1.5};  // 0.3 m up by t = 0.35 s: above every grain
+  lifted.flume.meshes[0].motion_start_s = 0.15;
+  lifted.flume.meshes[0].motion_end_s = 0.35;
+  for (const JobSpec& spec : {removed, lifted}) {
+    const ResultDocument doc = run_flume_job(spec);
+    ASSERT_TRUE(doc.runout);
+    EXPECT_GT(doc.runout->front_x_m, barrier_x_m + 0.05);
+  }
+  // The lifted barrier ends where it was moved to: 1.5 m/s for 0.2 s.
+  const FlumeScenario at_start = build_flume_scenario(lifted);
+  EXPECT_EQ(at_start.geometry.mesh_first_wall.size(), 2u);
+  EXPECT_EQ(at_start.geometry.mesh_first_wall[1] - at_start.geometry.mesh_first_wall[0], 2u);
+}
+
 TEST(MeshFlume, TheMeshRoundTripsThroughTheSpecJson) {
   JobSpec spec = tiny_spec();
   spec.flume.meshes = {barrier(0.2)};

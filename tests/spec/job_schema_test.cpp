@@ -128,6 +128,7 @@ TEST(JobSchema, DefaultsAreThoseOfTheStructs) {
       "/species/*/diameter_min_m",           "/flume/meshes",
       "/species/*/diameter_max_m",           "/species/*/material/youngs_modulus_pa",
       "/species/*/material/poisson_ratio",   "/flume/meshes/*/name",
+      "/flume/meshes/*/motion_end_s",        "/flume/meshes/*/removal_time_s",
       "/flume/meshes/*/contact/friction",    "/flume/meshes/*/contact/rolling_friction",
       "/flume/meshes/*/contact/restitution", "/flume/meshes/*/contact/cohesion_energy_density_j_m3"};
   int compared = 0;

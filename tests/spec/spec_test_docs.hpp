@@ -34,6 +34,10 @@ inline JobSpec full_spec() {
   dam.vertices_m = {{1.0, -0.2, -0.01}, {1.0, 0.2, -0.01}, {1.0, 0.2, 0.3}, {1.0, -0.2, 0.3}};
   dam.triangles = {{0, 1, 2}, {0, 2, 3}};
   dam.contact = {0.4, 0.1, 0.3, 1000.0};
+  dam.velocity_m_s = {0.0, 0.0, 0.5};
+  dam.motion_start_s = 0.5;
+  dam.motion_end_s = 1.0;
+  dam.removal_time_s = 2.0;
   spec.flume.meshes = {dam};
   spec.material = {2e9, 0.3};
   SpeciesSpec large;
