@@ -26,6 +26,7 @@ Wall Wall::rectangle(const Vec3& corner, const Vec3& u, const Vec3& v, std::uint
 }
 
 void Wall::finish() {
+  update_aabb();
   Vec3 n = Vec3::Zero();
   // Newell's method: robust normal of a planar polygon.
   for (std::size_t k = 0; k < vertex_count_; ++k) {
@@ -136,16 +137,12 @@ Vec3 Wall::closest(const Vec3& p, WallFeature* feature) const {
   return best;
 }
 
-Vec3 Wall::aabb_min() const {
-  Vec3 lo = vertex_[0];
-  for (std::size_t k = 1; k < vertex_count_; ++k) lo = lo.cwiseMin(vertex_[k]);
-  return lo;
-}
-
-Vec3 Wall::aabb_max() const {
-  Vec3 hi = vertex_[0];
-  for (std::size_t k = 1; k < vertex_count_; ++k) hi = hi.cwiseMax(vertex_[k]);
-  return hi;
+void Wall::update_aabb() {
+  aabb_min_ = aabb_max_ = vertex_[0];
+  for (std::size_t k = 1; k < vertex_count_; ++k) {
+    aabb_min_ = aabb_min_.cwiseMin(vertex_[k]);
+    aabb_max_ = aabb_max_.cwiseMax(vertex_[k]);
+  }
 }
 
 }  // namespace scree

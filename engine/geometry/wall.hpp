@@ -41,18 +41,27 @@ class Wall {
   const Vec3& vertex(std::size_t k) const { return vertex_[k]; }
   const Vec3& normal() const { return normal_; }
   std::uint16_t material() const { return material_; }
-  Vec3 aabb_min() const;
-  Vec3 aabb_max() const;
+  const Vec3& aabb_min() const { return aabb_min_; }
+  const Vec3& aabb_max() const { return aabb_max_; }
+  // Squared distance from p to the bounding box (0 inside): a cheap lower bound of the distance
+  // to the polygon.
+  double aabb_distance2(const Vec3& p) const {
+    return (aabb_min_ - p).cwiseMax(p - aabb_max_).cwiseMax(0.0).squaredNorm();
+  }
 
   // Moves the polygon by d_m. The normal and edge directions are translation invariant and are
   // kept as they are, so a moving wall's orientation never drifts by round-off.
   void translate(const Vec3& d_m) {
     for (std::size_t k = 0; k < vertex_count_; ++k) vertex_[k] += d_m;
+    update_aabb();
   }
   // All four vertex slots (a triangle repeats its last), and their restoration from a snapshot of
   // the same wall after translations.
   const std::array<Vec3, 4>& vertex_slots() const { return vertex_; }
-  void place_vertex_slots(const std::array<Vec3, 4>& v) { vertex_ = v; }
+  void place_vertex_slots(const std::array<Vec3, 4>& v) {
+    vertex_ = v;
+    update_aabb();
+  }
 
   // Time (s, simulation clock) at which the wall disappears; +inf: never.
   double removal_time_s = std::numeric_limits<double>::infinity();
@@ -72,8 +81,10 @@ class Wall {
   // The first `count` of `slots` are the polygon's vertices (a triangle repeats its last).
   static Wall polygon(const std::array<Vec3, 4>& slots, std::size_t count, std::uint16_t material);
   void finish();
+  void update_aabb();
 
   std::array<Vec3, 4> vertex_{};
+  Vec3 aabb_min_ = Vec3::Zero(), aabb_max_ = Vec3::Zero();
   std::size_t vertex_count_ = 0;
   Vec3 normal_ = Vec3::UnitZ();
   std::array<Vec3, 4> edge_inward_{};  // in-plane inward normal of edge k (vertex k -> k+1)

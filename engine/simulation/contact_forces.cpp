@@ -202,6 +202,8 @@ void Simulation::wall_forces(double history_dt, std::size_t first_particle, std:
     const std::uint32_t w = wall_contact_wall_[k];
     wall_counts_[k] = 0;
     if (!wall_active_[w]) return;
+    // On a mesh most candidates are not within a radius of their face's box: skip them cheaply.
+    if (walls_[w].surface_id != Wall::kNoSurface && walls_[w].aabb_distance2(x[i]) >= r[i] * r[i]) return;
     // The feature (face, edge, corner) matters only on a connected surface.
     wall_closest_m_[k] = walls_[w].surface_id == Wall::kNoSurface ? walls_[w].closest_point(x[i])
                                                                   : walls_[w].closest_point(x[i], wall_feature_[k]);
