@@ -1,5 +1,6 @@
 #include "cli/calibrate_command.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -159,6 +160,12 @@ int calibrate_command(const std::vector<std::string>& args) {
   if (const std::string error = parse_calibrate_options(args, o); !error.empty()) return usage(error);
   const std::optional<std::vector<calibrate::CalibrationCase>> cases = read_cases(o);
   if (!cases) return kExitInvalid;
+  // A line per step on stderr: a full-scale fit runs for hours, and its user must see where it is.
+  const auto started = std::chrono::steady_clock::now();
+  o.workflow.on_stage = [&started](const std::string& stage) {
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::fprintf(stderr, "scree-sim calibrate: %s (after %.0f s)\n", stage.c_str(), elapsed_s);
+  };
   calibrate::CalibrationReport report;
   try {
     const calibrate::Simulator sim =

@@ -76,7 +76,14 @@ TEST(CalibrateCli, WritesTheReportsAndRejectsUnknownCandidates) {
   const std::string base = std::string(SCREE_SIM_PATH) + " calibrate --experiment " + (dir / "exp.json").string() +
                            " --base " + (dir / "job.json").string() + " --simulator standin --out " +
                            (dir / "report.json").string();
-  ASSERT_EQ(std::system((base + " --threads 2 > /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((base + " --threads 2 > /dev/null 2> " + (dir / "stages.txt").string()).c_str()), 0);
+  {
+    // Each step of the workflow is announced on stderr as it starts.
+    std::ifstream stages(dir / "stages.txt");
+    const std::string text((std::istreambuf_iterator<char>(stages)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("scree-sim calibrate: baseline (after "), std::string::npos) << text;
+    EXPECT_NE(text.find("scree-sim calibrate: signatures"), std::string::npos) << text;
+  }
   std::ifstream in(dir / "report.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["verdict"]["kind"], "named");
