@@ -22,6 +22,9 @@ add_library(scree_engine
   simulation/simulation_snapshot.cpp
   simulation/contact_forces.cpp
   simulation/wall_contact_features.cpp
+  simulation/simulation_bodies.cpp
+  bodies/clump_shape.cpp
+  bodies/clump_placement.cpp
 )
 # The vectorised contact kernel: sqrt that does not set errno and selects that may evaluate both
 # sides, so its loops vectorise. Neither option changes a computed value (IEEE operations either

@@ -12,6 +12,8 @@ add_executable(scree_engine_tests
   engine/simulation_snapshot_test.cpp
   engine/mesh_io_test.cpp
   engine/mesh_wall_test.cpp
+  engine/clump_shape_test.cpp
+  validation/clump_dynamics_test.cpp
 )
 target_link_libraries(scree_engine_tests PRIVATE scree_engine GTest::gtest_main)
 target_include_directories(scree_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

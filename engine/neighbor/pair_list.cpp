@@ -22,7 +22,9 @@ inline bool within(const PairSearchInput& in, std::size_t i, std::size_t j) {
   return (in.position_m[i] - in.position_m[j]).squaredNorm() < reach * reach;
 }
 
-void build_partner_index(std::size_t moving_count, PairList& out) {
+}  // namespace
+
+void index_partners(std::size_t moving_count, PairList& out) {
   out.partner_start.assign(moving_count + 1, 0);
   for (std::size_t k = 0; k < out.size(); ++k)
     if (out.partner[k] < moving_count) ++out.partner_start[out.partner[k] + 1];
@@ -39,8 +41,6 @@ void build_partner_index(std::size_t moving_count, PairList& out) {
     out.partner_slot[k] = q;
   }
 }
-
-}  // namespace
 
 void index_fixed_particles(const PairSearchInput& in, FixedParticleIndex& fixed) {
   const std::size_t nm = in.moving_count;
@@ -120,7 +120,7 @@ void build_pair_list(const PairSearchInput& in, const FixedParticleIndex& fixed,
       std::fill(out.owner.begin() + out.owner_start[i], out.owner.begin() + out.owner_start[i + 1],
                 static_cast<std::uint32_t>(i));
   });
-  build_partner_index(nm, out);
+  index_partners(nm, out);
 }
 
 void build_pair_list_brute_force(const PairSearchInput& in, PairList& out) {
@@ -138,7 +138,7 @@ void build_pair_list_brute_force(const PairSearchInput& in, PairList& out) {
     }
     out.owner_start[i + 1] = static_cast<std::uint32_t>(out.owner.size());
   }
-  build_partner_index(nm, out);
+  index_partners(nm, out);
 }
 
 }  // namespace scree

@@ -50,6 +50,31 @@ void build_pair_list(const PairSearchInput& in, const FixedParticleIndex& fixed,
 // (Re)builds the index of the input's fixed particles.
 void index_fixed_particles(const PairSearchInput& in, FixedParticleIndex& fixed);
 
+// (Re)builds the partner index (partner_start, partner_pairs, partner_slot) of the listed pairs.
+void index_partners(std::size_t moving_count, PairList& list);
+
+// Removes the listed pairs for which drop(owner, partner) is true, keeping the order of the
+// others, and rebuilds the partner index: for particles that never touch each other (members of
+// one rigid body). Runs at list builds only.
+template <class Drop>
+void drop_pairs(PairList& list, std::size_t moving_count, Drop&& drop) {
+  std::size_t kept = 0, k = 0;
+  for (std::size_t i = 0; i < moving_count; ++i) {
+    const std::size_t end = list.owner_start[i + 1];
+    list.owner_start[i] = static_cast<std::uint32_t>(kept);
+    for (; k < end; ++k) {
+      if (drop(list.owner[k], list.partner[k])) continue;
+      list.owner[kept] = list.owner[k];
+      list.partner[kept] = list.partner[k];
+      ++kept;
+    }
+  }
+  list.owner_start[moving_count] = static_cast<std::uint32_t>(kept);
+  list.owner.resize(kept);
+  list.partner.resize(kept);
+  index_partners(moving_count, list);
+}
+
 // Reference O(N^2) search with the same rules, for tests.
 void build_pair_list_brute_force(const PairSearchInput& in, PairList& out);
 

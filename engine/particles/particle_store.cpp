@@ -63,6 +63,13 @@ ParticleId ParticleStore::add(const ParticleInit& p) {
   return new_id;
 }
 
+void ParticleStore::make_rigid_member(std::size_t i, double mass_kg) {
+  mass_kg_.at(i) = mass_kg;
+  inverse_mass_per_kg_[i] = 0.0;
+  inertia_kg_m2_[i] = 0.0;
+  inverse_inertia_per_kg_m2_[i] = 0.0;
+}
+
 void ParticleStore::swap_particles(std::size_t a, std::size_t b) {
   for_each_array([a, b](auto& v) { std::swap(v[a], v[b]); });
 }

@@ -76,6 +76,12 @@ class ParticleStore {
   std::span<const std::uint16_t> species() const { return species_; }
   std::span<const ParticleId> id() const { return id_; }
 
+  // Makes moving particle i a member of a rigid body (a clump): it keeps `mass_kg`, its share of
+  // the body's mass, for its contacts' damping and its weight, and gets zero inertia and zero
+  // inverse mass and inertia, so the particle integrator leaves its velocities alone (the body
+  // moves it; Simulation::attach_rigid_bodies).
+  void make_rigid_member(std::size_t i, double mass_kg);
+
   // Reorders the moving block: new moving index k holds old index order[k]. order must be a
   // permutation of [0, moving_count()).
   void permute_moving(std::span<const std::uint32_t> order);

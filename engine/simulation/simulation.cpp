@@ -112,6 +112,7 @@ void Simulation::refresh() {
                         fixed_index_);
   rebuild_neighbors();
   compute_forces(0.0);
+  if (!bodies_.empty()) gather_body_forces(0.0);
 }
 
 void Simulation::run_steps(std::size_t steps) {
@@ -162,6 +163,10 @@ bool drift_range(DriftArrays a, std::size_t begin, std::size_t end, double dt, b
 }  // namespace
 
 void Simulation::step() {
+  if (!bodies_.empty()) {
+    step_with_bodies();
+    return;
+  }
   const double dt = dt_s_;
   const double half = 0.5 * dt;
   auto x = particles_.position_m();
@@ -210,6 +215,45 @@ void Simulation::step() {
   }
 }
 
+void Simulation::step_with_bodies() {
+  // The same scheme as step() for every particle, in separate regions: the particles' drift (a
+  // member's inverse mass and inertia are zero: its velocity stays, and the drift's position is
+  // replaced by the body's placement below), the bodies' kick, drift and rotation with their
+  // members placed, the forces with the particles' closing half kick, the bodies' gather and
+  // closing half kick.
+  const double dt = dt_s_;
+  const double half = 0.5 * dt;
+  const bool synchronized = settings_.integrator == Integrator::synchronized_verlet;
+  const double limit2 = 0.25 * skin_m_ * skin_m_;
+  DriftArrays arrays{particles_.position_m().data(),
+                     particles_.velocity_m_s().data(),
+                     particles_.angular_velocity_rad_s().data(),
+                     particles_.force_n().data(),
+                     particles_.torque_n_m().data(),
+                     particles_.inverse_mass_per_kg().data(),
+                     particles_.inverse_inertia_per_kg_m2().data(),
+                     eval_velocity_m_s_.data(),
+                     eval_angular_velocity_rad_s_.data(),
+                     position_at_build_m_.data()};
+  const bool walls_rebuild = advance_clock_and_walls(dt);
+  const bool team = step_uses_team();
+  std::atomic<bool> moved_far{false};
+  parallel_region(team, [&](std::size_t thread, std::size_t threads) {
+    const std::size_t begin = thread_first_particle(thread, threads);
+    const std::size_t end = thread_first_particle(thread + 1, threads);
+    bool any = false;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (body_of_particle_[i] != kNoBody) continue;
+      any = drift_range(arrays, i, i + 1, dt, synchronized, limit2) || any;
+    }
+    if (any) moved_far.store(true, std::memory_order_relaxed);
+  });
+  const bool members_far = kick_and_drift_bodies(dt, synchronized, limit2);
+  if (walls_rebuild || members_far || moved_far.load(std::memory_order_relaxed)) rebuild_neighbors();
+  compute_forces(dt, half);
+  gather_body_forces(half);
+}
+
 bool Simulation::advance_clock_and_walls(double dt_s) {
   time_s_ += dt_s;
   ++steps_;
@@ -237,6 +281,7 @@ void Simulation::spatial_sort() {
     std::copy(sort_scratch_.begin(), sort_scratch_.end(), v->begin());
   }
   particles_.permute_moving(order);
+  if (!bodies_.empty()) index_body_members();
 }
 
 void Simulation::collect_pair_histories(HistorySnapshot& snap) const {
@@ -282,6 +327,11 @@ void Simulation::build_lists(std::span<const Vec3> x) {
   const std::size_t nm = particles_.moving_count();
   PairSearchInput in{x, particles_.radius_m(), nm, skin_m_, settings_.parallel_min_items};
   build_pair_list(in, fixed_index_, grid_, pairs_);
+  if (!bodies_.empty()) {
+    const std::uint32_t* body = body_of_particle_.data();
+    drop_pairs(pairs_, nm,
+               [&](std::uint32_t i, std::uint32_t j) { return j < nm && body[i] != kNoBody && body[i] == body[j]; });
+  }
   const std::size_t np = pairs_.size();
   assign_with_headroom(pair_history_, np, ContactHistory{});
   assign_with_headroom(pair_touching_, np, std::uint8_t{0});
@@ -363,6 +413,10 @@ void Simulation::attach_histories(const HistorySnapshot& pair_snapshot, const Hi
 }
 
 SimulationSnapshot Simulation::snapshot() const {
+  if (!bodies_.empty())
+    throw InvalidInput(FieldErrors{{"/bodies",
+                                    "a simulation with rigid bodies (clumps) cannot be snapshotted yet: their "
+                                    "state is not part of a snapshot, so a checkpoint or cached tank would lose it"}});
   SimulationSnapshot s;
   s.time_s = time_s_;
   s.time_step_s = dt_s_;
@@ -468,7 +522,15 @@ void Simulation::remove_wall(std::size_t w) {
 
 std::size_t Simulation::remove_moving(std::span<const std::uint8_t> flags) {
   // Velocities are at full step here; forces are recomputed for the remaining particles.
-  const std::size_t removed = particles_.remove_moving(flags);
+  if (bodies_.empty()) {
+    const std::size_t removed = particles_.remove_moving(flags);
+    if (removed > 0) refresh();
+    return removed;
+  }
+  body_flags_.assign(flags.begin(), flags.end());
+  remove_flagged_bodies(body_flags_);
+  const std::size_t removed = particles_.remove_moving(body_flags_);
+  index_body_members();
   if (removed > 0) refresh();
   return removed;
 }
@@ -479,6 +541,10 @@ void Simulation::zero_velocities() {
   for (std::size_t i = 0; i < particles_.moving_count(); ++i) {
     v[i].setZero();
     w[i].setZero();
+  }
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    bodies_.velocity_m_s[b].setZero();
+    bodies_.angular_momentum_kg_m2_s[b].setZero();
   }
   refresh();
 }
@@ -492,10 +558,19 @@ Diagnostics Simulation::diagnostics() const {
   const auto inertia = particles_.inertia_kg_m2();
   d.time_s = time_s_;
   d.moving_particles = nm;
-  d.kinetic_energy_translational_j =
-      deterministic_sum(nm, [&](std::size_t i) { return 0.5 * m[i] * v[i].squaredNorm(); });
+  // A member of a rigid body has no energy of its own: its body's counts (members have zero inertia).
+  const bool bodies = !bodies_.empty();
+  d.kinetic_energy_translational_j = deterministic_sum(nm, [&](std::size_t i) {
+    return bodies && body_of_particle_[i] != kNoBody ? 0.0 : 0.5 * m[i] * v[i].squaredNorm();
+  });
   d.kinetic_energy_rotational_j =
       deterministic_sum(nm, [&](std::size_t i) { return 0.5 * inertia[i] * w[i].squaredNorm(); });
+  if (bodies) {
+    d.kinetic_energy_translational_j +=
+        deterministic_sum(bodies_.size(), [&](std::size_t b) { return bodies_.translational_energy_j(b); });
+    d.kinetic_energy_rotational_j +=
+        deterministic_sum(bodies_.size(), [&](std::size_t b) { return bodies_.rotational_energy_j(b); });
+  }
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     if (!pair_touching_[k]) continue;
     if (pairs_.partner[k] < nm)
@@ -523,7 +598,15 @@ double Simulation::potential_energy_j() const {
   const auto x = particles_.position_m();
   const auto m = particles_.mass_kg();
   const Vec3 g = settings_.gravity_m_s2;
-  return deterministic_sum(particles_.moving_count(), [&](std::size_t i) { return -m[i] * g.dot(x[i]); });
+  // A rigid body's weight acts at its centre of mass, not at its members' centres.
+  const bool bodies = !bodies_.empty();
+  double energy = deterministic_sum(particles_.moving_count(), [&](std::size_t i) {
+    return bodies && body_of_particle_[i] != kNoBody ? 0.0 : -m[i] * g.dot(x[i]);
+  });
+  if (bodies)
+    energy += deterministic_sum(
+        bodies_.size(), [&](std::size_t b) { return -bodies_.mass_kg[b] * g.dot(bodies_.center_of_mass_m[b]); });
+  return energy;
 }
 
 MemoryUsage Simulation::memory_usage() const {

@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "bodies/rigid_bodies.hpp"
 #include "contact/contact_history.hpp"
 #include "contact/pair_table.hpp"
 #include "contact/rolling_resistance.hpp"
@@ -104,8 +105,25 @@ class Simulation {
              const std::vector<std::vector<InteractionParameters>>& interactions, SimulationSnapshot snapshot,
              std::vector<Wall> walls);
 
-  // The whole state between two steps (see simulation_snapshot.hpp).
+  // The whole state between two steps (see simulation_snapshot.hpp). Throws InvalidInput for a
+  // simulation with rigid bodies (their state is not in a snapshot yet).
   SimulationSnapshot snapshot() const;
+
+  // Joins moving particles into rigid bodies (clumps; bodies/rigid_bodies.hpp) from now on. Each
+  // member keeps its radius and material for contacts, gets its share of the body's mass (by its
+  // sphere's volume) for its weight and its contacts' damping, and moves with the body; members
+  // of one body never touch each other. The body's force is its weight plus its members'
+  // contact (and drag) forces, its torque their moments about its centre of mass plus their
+  // contact torques (Favier et al. 1999, Eng. Comput. 16, 467; the gather of LAMMPS fix rigid).
+  // Translation by velocity Verlet, rotation by the DLM splitting (bodies/rigid_body_motion.hpp),
+  // with the same predicted velocities for the forces as particles (Integrator). Throws
+  // InvalidInput (pointers /bodies/<b>/...) on a member that is no moving particle or is in two
+  // bodies, a mass or inertia not finite and > 0, or a state that is not finite.
+  void attach_rigid_bodies(std::vector<RigidBodyInit> bodies);
+  const RigidBodies& rigid_bodies() const { return bodies_; }
+  // Per moving particle: the body it is a member of, or kNoBody.
+  static constexpr std::uint32_t kNoBody = 0xffffffffu;
+  std::span<const std::uint32_t> body_of_particle() const { return body_of_particle_; }
 
   void step();
   void run_steps(std::size_t steps);
@@ -136,7 +154,8 @@ class Simulation {
   void set_wall_velocity(std::size_t w, const Vec3& velocity_m_s);
   const Vec3& wall_velocity_m_s(std::size_t w) const { return wall_velocity_m_s_[w]; }
 
-  // Removes the moving particles whose flag is set; returns how many. History of the others is kept.
+  // Removes the moving particles whose flag is set; returns how many. History of the others is
+  // kept. A flagged member of a rigid body removes its whole body.
   std::size_t remove_moving(std::span<const std::uint8_t> flags);
   // Sets every moving particle's velocity and spin to zero (e.g. after settling).
   void zero_velocities();
@@ -163,6 +182,20 @@ class Simulation {
              const std::vector<std::vector<InteractionParameters>>& interactions, ParticleStore particles,
              std::vector<Wall> walls, InputsOnly);
   void validate_inputs();
+  // The steps of a simulation with rigid bodies (simulation_bodies.cpp): the particles' drift,
+  // the bodies' kick, drift and rotation with their members placed, the forces, the bodies'
+  // gather and closing kick.
+  void step_with_bodies();
+  // Body half kick, drift and free rotation, then the members' positions and velocities (and the
+  // velocities the next forces see); true when a member has moved more than half the skin.
+  bool kick_and_drift_bodies(double dt_s, bool synchronized, double limit2_m2);
+  // The bodies' forces and torques from their members' (gather_forces must have run); with
+  // half_kick_dt_s > 0 also their closing half kick, and their members' velocities after it.
+  void gather_body_forces(double half_kick_dt_s);
+  // The members' store indices and body_of_particle_, after the store has been reordered.
+  void index_body_members();
+  // Removes the bodies of the flagged members and flags all their members (flags: per moving particle).
+  void remove_flagged_bodies(std::vector<std::uint8_t>& flags);
   void rebuild_neighbors();
   // Translates the moving walls by their velocity x dt; true when one has moved far enough since
   // the last build that the wall candidates must be found again.
@@ -259,6 +292,12 @@ class Simulation {
   std::vector<Vec3> wall_closest_m_;
   std::vector<WallFeature> wall_feature_;
   std::vector<std::uint8_t> wall_counts_;
+
+  // Rigid bodies (clumps) and, per moving particle, the body it belongs to (kNoBody: none).
+  RigidBodies bodies_;
+  std::vector<std::uint32_t> body_of_particle_;
+  std::vector<std::uint32_t> index_of_id_;  // scratch of index_body_members: store index by id
+  std::vector<std::uint8_t> body_flags_;    // scratch of remove_moving with bodies
 
   // Scratch of rebuild_neighbors and spatial_sort, kept between rebuilds so that a step
   // allocates nothing once the arrays have grown to the run's size.
