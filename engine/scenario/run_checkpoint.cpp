@@ -9,7 +9,7 @@ namespace scree {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'C', 'R', 'E', 'E', 'C', 'K', 'P'};
-constexpr std::uint32_t kFormatVersion = 3;  // 2: hazard fields, wall loads, station mass flux; 3: release
+constexpr std::uint32_t kFormatVersion = 4;  // 2: hazard fields, wall loads, station mass flux; 3: release; 4: clumps
 constexpr std::uint64_t kMaxRows = std::uint64_t{1} << 32;
 constexpr std::uint64_t kMaxText = std::uint64_t{1} << 30;
 

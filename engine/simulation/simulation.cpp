@@ -413,10 +413,6 @@ void Simulation::attach_histories(const HistorySnapshot& pair_snapshot, const Hi
 }
 
 SimulationSnapshot Simulation::snapshot() const {
-  if (!bodies_.empty())
-    throw InvalidInput(FieldErrors{{"/bodies",
-                                    "a simulation with rigid bodies (clumps) cannot be snapshotted yet: their "
-                                    "state is not part of a snapshot, so a checkpoint or cached tank would lose it"}});
   SimulationSnapshot s;
   s.time_s = time_s_;
   s.time_step_s = dt_s_;
@@ -435,6 +431,7 @@ SimulationSnapshot Simulation::snapshot() const {
   collect_wall_histories(walls);
   pairs.for_each([&](const ContactKey& k, const ContactHistory& h) { s.pair_contacts.push_back({k, h}); });
   walls.for_each([&](const ContactKey& k, const ContactHistory& h) { s.wall_contacts.push_back({k, h}); });
+  s.bodies = bodies_;
   return s;
 }
 
@@ -467,6 +464,8 @@ Simulation::Simulation(SimulationSettings settings, std::vector<Material> materi
                                   snap.wall_vertices_m[4 * w + 2], snap.wall_vertices_m[4 * w + 3]});
     set_wall_velocity(w, snap.wall_velocity_m_s[w]);
   }
+  bodies_ = std::move(snap.bodies);
+  if (!bodies_.empty()) index_body_members();
   const std::size_t n = particles_.size();
   eval_velocity_m_s_.assign(n, Vec3::Zero());
   eval_angular_velocity_rad_s_.assign(n, Vec3::Zero());

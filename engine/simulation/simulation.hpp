@@ -105,8 +105,7 @@ class Simulation {
              const std::vector<std::vector<InteractionParameters>>& interactions, SimulationSnapshot snapshot,
              std::vector<Wall> walls);
 
-  // The whole state between two steps (see simulation_snapshot.hpp). Throws InvalidInput for a
-  // simulation with rigid bodies (their state is not in a snapshot yet).
+  // The whole state between two steps (see simulation_snapshot.hpp), rigid bodies included.
   SimulationSnapshot snapshot() const;
 
   // Joins moving particles into rigid bodies (clumps; bodies/rigid_bodies.hpp) from now on. Each

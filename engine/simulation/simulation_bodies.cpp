@@ -104,7 +104,12 @@ void Simulation::index_body_members() {
   body_of_particle_.assign(nm, kNoBody);
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     for (std::uint32_t k = bodies_.member_start[b]; k < bodies_.member_start[b + 1]; ++k) {
-      const std::uint32_t i = index_of_id_[bodies_.member_id[k]];
+      const ParticleId id = bodies_.member_id[k];
+      const std::uint32_t i = id < index_of_id_.size() ? index_of_id_[id] : kNoBody;
+      if (i == kNoBody || body_of_particle_[i] != kNoBody)  // only a corrupt snapshot gets here
+        throw InvalidInput(
+            FieldErrors{{"/bodies/" + std::to_string(b) + "/member_ids",
+                         "particle " + std::to_string(id) + " is no moving particle or is in two bodies"}});
       bodies_.member_index[k] = i;
       body_of_particle_[i] = static_cast<std::uint32_t>(b);
     }

@@ -36,6 +36,41 @@ std::vector<ContactState> read_contacts(ArchiveReader& in) {
   return contacts;
 }
 
+void write_bodies(ArchiveWriter& out, const RigidBodies& b) {
+  for (const auto* v : {&b.center_of_mass_m, &b.velocity_m_s, &b.angular_momentum_kg_m2_s, &b.principal_inertia_kg_m2,
+                        &b.force_n, &b.torque_n_m, &b.member_offset_m})
+    write_vec3s(out, *v);
+  std::vector<double> quaternions;
+  for (const Quaternion& q : b.orientation) quaternions.insert(quaternions.end(), {q.w(), q.x(), q.y(), q.z()});
+  out.vector(quaternions);
+  out.vector(b.mass_kg);
+  out.vector(b.member_start);
+  out.vector(b.member_id);
+}
+
+RigidBodies read_bodies(ArchiveReader& in) {
+  RigidBodies b;
+  for (auto* v : {&b.center_of_mass_m, &b.velocity_m_s, &b.angular_momentum_kg_m2_s, &b.principal_inertia_kg_m2,
+                  &b.force_n, &b.torque_n_m, &b.member_offset_m})
+    *v = read_vec3s(in, kMaxEntries);
+  const auto quaternions = in.vector<double>(4 * kMaxEntries);
+  for (std::size_t k = 0; k + 3 < quaternions.size(); k += 4)
+    b.orientation.emplace_back(quaternions[k], quaternions[k + 1], quaternions[k + 2], quaternions[k + 3]);
+  b.mass_kg = in.vector<double>(kMaxEntries);
+  b.member_start = in.vector<std::uint32_t>(kMaxEntries);
+  b.member_id = in.vector<ParticleId>(kMaxEntries);
+  const std::size_t n = b.mass_kg.size();
+  bool ok = quaternions.size() == 4 * n && b.member_start.size() == n + 1 && b.member_start.front() == 0 &&
+            b.member_start.back() == b.member_id.size() && b.member_offset_m.size() == b.member_id.size();
+  for (const auto* v : {&b.center_of_mass_m, &b.velocity_m_s, &b.angular_momentum_kg_m2_s, &b.principal_inertia_kg_m2,
+                        &b.force_n, &b.torque_n_m})
+    ok = ok && v->size() == n;
+  for (std::size_t k = 0; ok && k < n; ++k) ok = b.member_start[k] < b.member_start[k + 1];
+  if (!ok) in.fail("the rigid bodies' arrays differ in length");
+  b.member_index.assign(b.member_id.size(), 0);
+  return b;
+}
+
 }  // namespace
 
 void write_vec3s(ArchiveWriter& out, const std::vector<Vec3>& v) {
@@ -77,6 +112,7 @@ void write_snapshot(ArchiveWriter& out, const SimulationSnapshot& s) {
   out.vector(s.wall_moved_m);
   write_contacts(out, s.pair_contacts);
   write_contacts(out, s.wall_contacts);
+  write_bodies(out, s.bodies);
 }
 
 SimulationSnapshot read_snapshot(ArchiveReader& in) {
@@ -106,6 +142,7 @@ SimulationSnapshot read_snapshot(ArchiveReader& in) {
     in.fail("the wall arrays differ in length");
   s.pair_contacts = read_contacts(in);
   s.wall_contacts = read_contacts(in);
+  s.bodies = read_bodies(in);
   if (s.position_at_build_m.size() != p.moving_count) in.fail("the build positions do not match the moving particles");
   if (!(s.time_step_s > 0.0) || !(s.skin_m > 0.0) || !std::isfinite(s.time_s))
     in.fail("a non-positive time step or skin, or a non-finite clock");

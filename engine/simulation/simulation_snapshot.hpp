@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bodies/rigid_bodies.hpp"
 #include "contact/contact_history.hpp"
 #include "core/binary_archive.hpp"
 #include "particles/particle_store.hpp"
@@ -31,6 +32,7 @@ struct SimulationSnapshot {
   std::vector<double> wall_moved_m;         // per wall, distance moved since the last list build
   std::vector<ContactState> pair_contacts;  // touching particle pairs
   std::vector<ContactState> wall_contacts;  // touching particle-wall contacts
+  RigidBodies bodies;                       // clumps (member_index is recomputed on restore)
 };
 
 void write_snapshot(ArchiveWriter& out, const SimulationSnapshot& s);

@@ -287,12 +287,26 @@ TEST(ClumpDynamics, BadBodiesAreRefusedAtTheirPointers) {
     EXPECT_NE(std::find(pointers.begin(), pointers.end(), "/bodies/2/principal_inertia_kg_m2"), pointers.end());
   }
   EXPECT_TRUE(sim.rigid_bodies().empty());  // nothing changed
-  EXPECT_THROW(
-      {
-        sim.attach_rigid_bodies(bodies);
-        (void)sim.snapshot();
-      },
-      InvalidInput);
+}
+
+TEST(ClumpDynamics, ARunOfClumpsGoesOnFromItsSnapshotBitForBit) {
+  ClumpScene scene = clump_pile();
+  Simulation straight = scene.build();
+  straight.run_steps(1500);
+  // Through the archive, as a checkpoint or a cached tank is.
+  ArchiveWriter out;
+  write_snapshot(out, straight.snapshot());
+  ArchiveReader in(out.bytes(), "snapshot");
+  Simulation resumed(scene.settings, scene.materials, test::uniform_interactions(1, scene.contact), read_snapshot(in),
+                     scene.walls);
+  straight.run_steps(1500);
+  resumed.run_steps(1500);
+  const auto a = straight.particles().position_m();
+  const auto b = resumed.particles().position_m();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "particle " << i;
+  for (std::size_t k = 0; k < straight.rigid_bodies().size(); ++k)
+    ASSERT_EQ(straight.rigid_bodies().orientation[k].coeffs(), resumed.rigid_bodies().orientation[k].coeffs());
 }
 
 }  // namespace
