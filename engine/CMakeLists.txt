@@ -23,6 +23,7 @@ add_library(scree_engine
   simulation/contact_forces.cpp
   simulation/wall_contact_features.cpp
   simulation/simulation_bodies.cpp
+  simulation/grain_state.cpp
   bodies/clump_shape.cpp
   bodies/clump_placement.cpp
 )

@@ -11,16 +11,6 @@ namespace scree {
 
 namespace {
 
-std::string member_pointer(const std::string& prefix, std::size_t k) {
-  return prefix + "/spheres/" + std::to_string(k);
-}
-
-// Whether members a and b overlap by enough to be joined (see kMinClumpOverlapFraction).
-bool joined(const ClumpShape& s, std::size_t a, std::size_t b) {
-  const double overlap = s.radius_m[a] + s.radius_m[b] - (s.center_m[a] - s.center_m[b]).norm();
-  return overlap >= kMinClumpOverlapFraction * std::min(s.radius_m[a], s.radius_m[b]);
-}
-
 // The smallest golden-section minimum of a convex function on [lo, hi] (40 reductions: 1e-8 of
 // the interval).
 double golden_minimum(double lo, double hi, const std::function<double(double)>& f, double* arg = nullptr) {
@@ -77,43 +67,34 @@ double outline_radius_m(const ClumpShape& s, double theta, double phi) {
 
 }  // namespace
 
+ClumpShape clump_shape_of(const std::vector<ClumpSphere>& spheres) {
+  ClumpShape s;
+  for (const ClumpSphere& m : spheres) {
+    s.center_m.emplace_back(m.center_m[0], m.center_m[1], m.center_m[2]);
+    s.radius_m.push_back(m.radius_m);
+  }
+  return s;
+}
+
 FieldErrors validate_clump_shape(const ClumpShape& s, const std::string& prefix) {
-  FieldErrors errors;
-  if (s.size() == 0 || s.center_m.size() != s.size()) {
-    errors.push_back({prefix + "/spheres", "must list at least one sphere, each with a centre and a radius"});
-    return errors;
-  }
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    if (!(s.radius_m[k] > 0.0) || !std::isfinite(s.radius_m[k]))
-      errors.push_back({member_pointer(prefix, k) + "/radius_m", "must be a finite number > 0 m"});
-    if (!s.center_m[k].allFinite())
-      errors.push_back({member_pointer(prefix, k) + "/center_m", "must be three finite numbers (m)"});
-  }
-  if (!errors.empty()) return errors;
-  // One body: every member reachable from the first through joined members.
-  std::vector<std::uint8_t> reached(s.size(), 0);
-  std::vector<std::size_t> todo{0};
-  reached[0] = 1;
-  while (!todo.empty()) {
-    const std::size_t a = todo.back();
-    todo.pop_back();
-    for (std::size_t b = 0; b < s.size(); ++b)
-      if (!reached[b] && joined(s, a, b)) {
-        reached[b] = 1;
-        todo.push_back(b);
-      }
-  }
+  if (s.center_m.size() != s.size()) return {{prefix + "/spheres", "every sphere needs a centre and a radius"}};
+  std::vector<ClumpSphere> spheres;
   for (std::size_t k = 0; k < s.size(); ++k)
-    if (!reached[k])
-      errors.push_back(
-          {member_pointer(prefix, k), "does not overlap the rest of the clump by at least " +
-                                          std::to_string(kMinClumpOverlapFraction * 100.0).substr(0, 4) +
-                                          " % of the smaller radius: the spheres would not make one body"});
-  return errors;
+    spheres.push_back({{s.center_m[k].x(), s.center_m[k].y(), s.center_m[k].z()}, s.radius_m[k]});
+  return validate_clump_spheres(spheres, prefix);
 }
 
 ClumpMassProperties clump_mass_properties(const ClumpShape& s, int grid_cells) {
   throw_if_any(validate_clump_shape(s, ""));
+  if (s.size() == 1) {  // a solid sphere: the closed forms
+    ClumpMassProperties m;
+    const double r = s.radius_m[0];
+    m.volume_m3 = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    m.center_of_mass_m = s.center_m[0];
+    m.principal_moments_m5 = Vec3::Constant(0.4 * m.volume_m3 * r * r);
+    m.member_offset_m = {Vec3::Zero()};
+    return m;
+  }
   Vec3 lo = s.center_m[0], hi = s.center_m[0];
   for (std::size_t k = 0; k < s.size(); ++k) {
     lo = lo.cwiseMin(s.center_m[k] - Vec3::Constant(s.radius_m[k]));
@@ -230,45 +211,12 @@ ClumpShape scaled_to_sieve_diameter(const ClumpShape& s, double sieve_diameter_m
   return out;
 }
 
-const std::vector<std::string>& clump_library_names() {
-  static const std::vector<std::string> names{"sphere", "elongated", "rod", "flat", "angular"};
-  return names;
-}
-
 ClumpShape clump_library_shape(std::string_view name, const std::string& pointer) {
-  ClumpShape s;
-  auto add = [&](double x, double y, double z) {
-    s.center_m.emplace_back(x, y, z);
-    s.radius_m.push_back(1.0);
-  };
-  if (name == "sphere") {
-    add(0, 0, 0);
-  } else if (name == "elongated") {
-    add(-0.5, 0, 0);
-    add(0.5, 0, 0);
-  } else if (name == "rod") {
-    add(-1, 0, 0);
-    add(0, 0, 0);
-    add(1, 0, 0);
-  } else if (name == "flat") {
-    for (int k = 0; k < 3; ++k) {
-      const double a = 2.0 * std::numbers::pi * k / 3.0;
-      add(0.8 * std::cos(a), 0.8 * std::sin(a), 0);
-    }
-  } else if (name == "angular") {
-    // Vertices of a regular tetrahedron (alternate corners of a cube), circumradius 0.8.
-    const double c = 0.8 / std::sqrt(3.0);
-    add(c, c, c);
-    add(c, -c, -c);
-    add(-c, c, -c);
-    add(-c, -c, c);
-  } else {
-    std::string list;
-    for (const std::string& n : clump_library_names()) list += (list.empty() ? "" : ", ") + n;
-    throw InvalidInput(
-        FieldErrors{{pointer, "names no clump shape '" + std::string(name) + "' (the library has: " + list + ")"}});
-  }
-  return s;
+  const std::optional<std::vector<ClumpSphere>> spheres = clump_library_spheres(name);
+  if (!spheres)
+    throw InvalidInput(FieldErrors{
+        {pointer, "names no clump shape '" + std::string(name) + "' (the library has: " + clump_library_list() + ")"}});
+  return clump_shape_of(*spheres);
 }
 
 }  // namespace scree

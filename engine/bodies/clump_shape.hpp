@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "core/clump_library.hpp"
 #include "core/field_error.hpp"
 #include "core/vec3.hpp"
 
@@ -34,11 +35,8 @@ struct ClumpMassProperties {
   std::vector<Vec3> member_offset_m;
 };
 
-// Problems of a shape, at pointer_prefix + "/spheres/<k>/...": no member, a radius not finite and
-// > 0, a centre not finite, or members that do not make one body (every member must overlap
-// another by at least kMinClumpOverlapFraction of the smaller radius, and all of them must be
-// connected by such overlaps).
-constexpr double kMinClumpOverlapFraction = 0.05;
+// The shape of a list of spheres (the job spec's form), and its problems (validate_clump_spheres).
+ClumpShape clump_shape_of(const std::vector<ClumpSphere>& spheres);
 FieldErrors validate_clump_shape(const ClumpShape& shape, const std::string& pointer_prefix);
 
 // Volume, centre of mass and inertia of the union of the spheres: along every line x of a grid of
@@ -56,14 +54,8 @@ double clump_sieve_diameter_m(const ClumpShape& shape);
 // The shape scaled about its frame's origin so that its sieve size is sieve_diameter_m.
 ClumpShape scaled_to_sieve_diameter(const ClumpShape& shape, double sieve_diameter_m);
 
-// The library of shapes, of unit member radius (scale them with scaled_to_sieve_diameter):
-//   "sphere"      one sphere
-//   "elongated"   two spheres, centres one radius apart (length : width 3 : 2)
-//   "rod"         three spheres in a row, centres one radius apart (2 : 1)
-//   "flat"        three spheres on a triangle of circumradius 0.8 radii (a thick disc)
-//   "angular"     four spheres on a regular tetrahedron of circumradius 0.8 radii
-// Throws InvalidInput at pointer for another name (the message lists the names).
+// A shape of the library (core/clump_library.hpp), of unit member radius (scale it with
+// scaled_to_sieve_diameter). Throws InvalidInput at pointer for another name (the message lists the names).
 ClumpShape clump_library_shape(std::string_view name, const std::string& pointer);
-const std::vector<std::string>& clump_library_names();
 
 }  // namespace scree

@@ -19,6 +19,9 @@ struct RigidBodyInit {
   Quaternion orientation = Quaternion::Identity();  // body (principal) frame -> world
   Vec3 velocity_m_s = Vec3::Zero();
   Vec3 angular_velocity_rad_s = Vec3::Zero();
+  // The grain's size for observables that need one (m): half its sieve size; 0: the radius of the
+  // sphere about the centre of mass that encloses the members.
+  double grain_radius_m = 0.0;
 };
 
 // Structure of arrays, one entry per body; members in CSR form.
@@ -27,6 +30,7 @@ struct RigidBodies {
   std::vector<Vec3> angular_momentum_kg_m2_s;  // world frame
   std::vector<Quaternion> orientation;
   std::vector<double> mass_kg;
+  std::vector<double> grain_radius_m;  // see RigidBodyInit
   std::vector<Vec3> principal_inertia_kg_m2;
   std::vector<Vec3> force_n, torque_n_m;  // at the last force evaluation (torque about the centre of mass)
   // Body b's members are [member_start[b], member_start[b + 1]) of the member arrays.

@@ -1,5 +1,6 @@
 #include "cli/run_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -206,6 +207,12 @@ int run_command(const std::vector<std::string>& args, const ScenarioRunner& repo
           "--vtk, --state-out, --state-in, --final-state-out, --checkpoint and --resume are for flume jobs");
     return repose(*spec, ScenarioRunArgs{o.job_path, o.out_path, o.threads, o.progress, o.json_progress});
   }
+  const bool clumps =
+      std::any_of(spec->species.begin(), spec->species.end(), [](const SpeciesSpec& s) { return s.shape; });
+  if (clumps && (!o.state_out_path.empty() || !o.state_in_path.empty() || !o.final_state_path.empty()))
+    return usage_error(
+        "--state-out, --state-in and --final-state-out write or read spheres only; this job's species have clump "
+        "shapes (/species/*/shape): use --checkpoint/--resume or the tank cache, which keep the clumps");
   RunHooks hooks;
   if (!load_start(o, hooks)) return kExitInvalid;
   std::unique_ptr<VtkSeriesWriter> vtk;

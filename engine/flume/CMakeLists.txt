@@ -4,6 +4,7 @@ add_library(scree_flume
   base_lattice.cpp
   flume_builder.cpp
   grain_generator.cpp
+  grain_shapes.cpp
   tank_filler.cpp
   release_area.cpp
 )

@@ -19,12 +19,13 @@ void check_range(double lo_m, double hi_m, const std::string& at, FieldErrors& e
 
 // Appends grains with diameters uniform in [lo_m, hi_m] until target_kg is reached, keeping or
 // dropping the last grain, whichever leaves the total closer to the target.
-void draw_until(double target_kg, double lo_m, double hi_m, double density_kg_m3, std::uint16_t species, Rng& rng,
-                std::vector<GeneratedGrain>& out) {
+// A grain's volume is volume_factor x d^3 (pi / 6 for a sphere).
+void draw_until(double target_kg, double lo_m, double hi_m, double density_kg_m3, double volume_factor,
+                std::uint16_t species, Rng& rng, std::vector<GeneratedGrain>& out) {
   double total_kg = 0.0;
   while (total_kg < target_kg) {
     const double d = rng.uniform(lo_m, hi_m);
-    const double m = sphere_mass_kg(d, density_kg_m3);
+    const double m = density_kg_m3 * volume_factor * d * d * d;
     if (total_kg + m - target_kg > target_kg - total_kg) break;  // dropping it is closer
     out.push_back({d, species});
     total_kg += m;
@@ -79,7 +80,8 @@ FieldErrors validate_species_for_generation(const std::vector<SpeciesSpec>& spec
   return errors;
 }
 
-std::vector<GeneratedGrain> generate_grains(const std::vector<SpeciesSpec>& species, Rng& rng, FieldErrors* errors) {
+std::vector<GeneratedGrain> generate_grains(const std::vector<SpeciesSpec>& species, Rng& rng, FieldErrors* errors,
+                                            std::span<const double> volume_factors) {
   FieldErrors found = validate_species_for_generation(species);
   if (!found.empty()) {
     if (errors == nullptr) throw InvalidInput(std::move(found));
@@ -90,11 +92,13 @@ std::vector<GeneratedGrain> generate_grains(const std::vector<SpeciesSpec>& spec
   for (std::size_t k = 0; k < species.size(); ++k) {
     const SpeciesSpec& s = species[k];
     const auto label = static_cast<std::uint16_t>(k);
+    const double factor = k < volume_factors.size() ? volume_factors[k] : std::numbers::pi / 6.0;
     if (s.distribution == "uniform") {
-      draw_until(s.mass_kg, s.diameter_min_m, s.diameter_max_m, s.density_kg_m3, label, rng, out);
+      draw_until(s.mass_kg, s.diameter_min_m, s.diameter_max_m, s.density_kg_m3, factor, label, rng, out);
     } else {
       for (const SieveClass& c : s.sieve_classes)
-        draw_until(c.mass_fraction * s.mass_kg, c.diameter_min_m, c.diameter_max_m, s.density_kg_m3, label, rng, out);
+        draw_until(c.mass_fraction * s.mass_kg, c.diameter_min_m, c.diameter_max_m, s.density_kg_m3, factor, label, rng,
+                   out);
     }
   }
   return out;

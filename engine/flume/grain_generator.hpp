@@ -3,6 +3,7 @@
 // reached (paper §2.2: "spherical particles with uniform size distribution"; read as uniform by
 // number in diameter, which gives the paper's ~11 600 grains for 60 kg of 10-20 mm, GUIDE.md).
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/field_error.hpp"
@@ -33,8 +34,10 @@ FieldErrors validate_species_for_generation(const std::vector<SpeciesSpec>& spec
 // uniform by number within the class. Draws go on until the target mass is reached; the last
 // grain is kept or dropped, whichever brings the total closer to the target, so each target
 // (species or class) is met within half a grain's mass. Invalid species: errors appended and
-// nothing generated when errors != nullptr, otherwise InvalidInput is thrown.
+// nothing generated when errors != nullptr, otherwise InvalidInput is thrown. volume_factors[k]:
+// a grain of species k of diameter (sieve size) d has volume volume_factors[k] x d^3; absent or
+// empty: spheres (pi / 6; a clump's comes from flume/grain_shapes.hpp).
 std::vector<GeneratedGrain> generate_grains(const std::vector<SpeciesSpec>& species, Rng& rng,
-                                            FieldErrors* errors = nullptr);
+                                            FieldErrors* errors = nullptr, std::span<const double> volume_factors = {});
 
 }  // namespace scree

@@ -6,6 +6,7 @@
 #include "core/rng.hpp"
 #include "flume/base_lattice.hpp"
 #include "flume/grain_generator.hpp"
+#include "flume/grain_shapes.hpp"
 #include "flume/tank_filler.hpp"
 #include "repose/repose_sizes.hpp"
 #include "scenario/flume_scenario.hpp"
@@ -103,7 +104,10 @@ ReposeScene build_repose_scene(const JobSpec& spec, std::size_t parallel_min_ite
 
   // The grains, dropped into the square around the cylinder's circle, kept inside the circle.
   Rng rng(spec.run.seed);
-  const std::vector<GeneratedGrain> grains = generate_grains(spec.species, rng);
+  const GrainShapes shapes(spec.species);
+  const std::vector<GeneratedGrain> grains = generate_grains(spec.species, rng, nullptr, shapes.volume_factors());
+  // Clumps are placed as the spheres that enclose them, so that none overlaps another.
+  const std::vector<GeneratedGrain> placed = shapes.any_clumps() ? shapes.enclosing(grains) : grains;
   const double radius_m = 0.5 * g.cylinder_diameter_m;
   TankRegion region;
   region.origin_m = Vec3(-radius_m, 0.0, 0.0);
@@ -116,8 +120,8 @@ ReposeScene build_repose_scene(const JobSpec& spec, std::size_t parallel_min_ite
     const double x = u_m - radius_m, reach = radius_m - clearance_m;
     return reach > 0.0 && x * x + c_m * c_m <= reach * reach;
   };
-  const std::vector<Vec3> positions = place_grains_in_region(grains, region, rng, nullptr, fill);
-  g.fill_top_m = fill_top_height_m(positions, grains, region) - g.plate_surface_m;
+  const std::vector<Vec3> positions = place_grains_in_region(placed, region, rng, nullptr, fill);
+  g.fill_top_m = fill_top_height_m(positions, placed, region) - g.plate_surface_m;
   const double d_max = largest_grain_diameter_m(spec.species);
   if (rp.cylinder_height_m > 0.0 && g.fill_top_m > rp.cylinder_height_m)
     throw InvalidInput({{"/repose/cylinder_height_m",
@@ -131,12 +135,8 @@ ReposeScene build_repose_scene(const JobSpec& spec, std::size_t parallel_min_ite
 
   ParticleStore store;
   double mass_kg = 0.0, diameter_sum_m = 0.0;
-  for (std::size_t i = 0; i < grains.size(); ++i) {
-    const ParticleInit p = grain_particle(grains[i], positions[i], spec.species);
-    store.add(p);
-    mass_kg += sphere_mass_kg(grains[i].diameter_m, p.density_kg_m3);
-    diameter_sum_m += grains[i].diameter_m;
-  }
+  std::vector<RigidBodyInit> bodies = shapes.add_to_store(grains, positions, spec.species, rng, store, mass_kg);
+  for (const GeneratedGrain& grain : grains) diameter_sum_m += grain.diameter_m;
   std::vector<Wall> walls;
   if (particle_plate) {
     for (const ParticleInit& b :
@@ -164,6 +164,7 @@ ReposeScene build_repose_scene(const JobSpec& spec, std::size_t parallel_min_ite
                     grains.size(),
                     mass_kg,
                     grains.empty() ? 0.0 : diameter_sum_m / static_cast<double>(grains.size())};
+  if (!bodies.empty()) scene.simulation.attach_rigid_bodies(std::move(bodies));
   for (const SpeciesSpec& s : spec.species) scene.species_names.push_back(s.name);
   return scene;
 }

@@ -16,6 +16,7 @@
 #include "observables/rest_detector.hpp"
 #include "repose/repose_sizes.hpp"
 #include "scenario/progress_throttle.hpp"
+#include "simulation/grain_state.hpp"
 #include "spec/job_spec_json.hpp"
 
 namespace scree::repose {
@@ -69,17 +70,19 @@ double highest_grain_top_m(const Simulation& sim) {
   return top;
 }
 
-// Removes the grains whose centre has passed the plate's edge (they fall off); returns how many.
+// Removes the grains whose centre (a clump's centre of mass) has passed the plate's edge (they
+// fall off); returns how many.
 std::size_t remove_fallen_grains(Simulation& sim, double plate_radius_m, double& lost_mass_kg) {
-  const ParticleStore& p = sim.particles();
-  std::vector<std::uint8_t> flags(p.moving_count(), 0);
+  GrainState grains;
+  gather_grain_state(sim, grains);
+  std::vector<std::uint8_t> flags(sim.particles().moving_count(), 0);
   std::size_t count = 0;
-  for (std::size_t i = 0; i < p.moving_count(); ++i) {
-    const Vec3& x = p.position_m()[i];
+  for (std::size_t g = 0; g < grains.size(); ++g) {
+    const Vec3& x = grains.position_m[g];
     if (std::hypot(x.x(), x.y()) > plate_radius_m) {
-      flags[i] = 1;
+      flags[grains.particle[g]] = 1;
       ++count;
-      lost_mass_kg += p.mass_kg()[i];
+      lost_mass_kg += grains.mass_kg[g];
     }
   }
   if (count > 0) sim.remove_moving(flags);
@@ -183,7 +186,7 @@ class ReposeRun {
   void totals(ReposeStats& st, Clock::time_point wall_start) const {
     st.grains = scene_.grains;
     st.grain_mass_kg = scene_.grain_mass_kg;
-    st.grains_on_plate = sim_.particles().moving_count();
+    st.grains_on_plate = sim_.grain_count();  // a clump counts once
     st.base_particles = base_particles_;
     st.steps = sim_.steps_taken();
     st.time_step_s = sim_.time_step_s();

@@ -6,18 +6,14 @@ namespace scree {
 
 void ChannelSample::update(const Simulation& sim, const FlumeProfile& profile,
                            const std::vector<std::string>& species_names) {
-  const ParticleStore& p = sim.particles();
-  const std::size_t n = p.moving_count();
+  gather_grain_state(sim, grains_, true);
+  const std::size_t n = grains_.size();
   x_m_.resize(n);
   height_m_.resize(n);
-  mass_kg_.resize(n);
-  radius_m_.resize(n);
   speed_m_s_.resize(n);
   velocity_x_m_s_.resize(n);
-  species_.resize(n);
-  sim.contact_flags(in_contact_);
-  const auto x = p.position_m();
-  const auto v = p.velocity_m_s();
+  const auto& x = grains_.position_m;
+  const auto& v = grains_.velocity_m_s;
   max_speed_m_s_ = 0.0;
   all_finite_ = true;
   for (std::size_t i = 0; i < n; ++i) {
@@ -31,15 +27,17 @@ void ChannelSample::update(const Simulation& sim, const FlumeProfile& profile,
       speed_m_s_[i] = v[i].norm();
       velocity_x_m_s_[i] = v[i].dot(profile.downstream_direction(c.segment));
     }
-    mass_kg_[i] = p.mass_kg()[i];
-    radius_m_[i] = p.radius_m()[i];
-    species_[i] = p.species()[i];
     max_speed_m_s_ = std::max(max_speed_m_s_, speed_m_s_[i]);
   }
-  view_ = GrainSample{
-      x_m_,        height_m_,       mass_kg_,
-      radius_m_,   speed_m_s_,      species_,
-      in_contact_, velocity_x_m_s_, std::span<const std::string>(species_names.data(), species_names.size())};
+  view_ = GrainSample{x_m_,
+                      height_m_,
+                      grains_.mass_kg,
+                      grains_.radius_m,
+                      speed_m_s_,
+                      grains_.species,
+                      grains_.in_contact,
+                      velocity_x_m_s_,
+                      std::span<const std::string>(species_names.data(), species_names.size())};
 }
 
 }  // namespace scree

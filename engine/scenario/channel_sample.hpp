@@ -1,12 +1,13 @@
 #pragma once
-// The moving grains of a simulation in channel coordinates (x along the bed, height normal to it),
-// as the observables read them. Owns the arrays that the GrainSample view points into.
+// The moving grains of a simulation (a clump counts once) in channel coordinates (x along the bed, height normal to
+// it), as the observables read them. Owns the arrays that the GrainSample view points into.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "flume/flume_profile.hpp"
 #include "observables/grain_sample.hpp"
+#include "simulation/grain_state.hpp"
 #include "simulation/simulation.hpp"
 
 namespace scree {
@@ -21,9 +22,8 @@ class ChannelSample {
   bool all_finite() const { return all_finite_; }
 
  private:
-  std::vector<double> x_m_, height_m_, mass_kg_, radius_m_, speed_m_s_, velocity_x_m_s_;
-  std::vector<std::uint16_t> species_;
-  std::vector<std::uint8_t> in_contact_;
+  GrainState grains_;  // one entry per grain (a clump counts once)
+  std::vector<double> x_m_, height_m_, speed_m_s_, velocity_x_m_s_;
   GrainSample view_;
   double max_speed_m_s_ = 0.0;
   bool all_finite_ = true;

@@ -5,6 +5,7 @@
 #include "core/rng.hpp"
 #include "flume/base_lattice.hpp"
 #include "flume/grain_generator.hpp"
+#include "flume/grain_shapes.hpp"
 #include "flume/release_area.hpp"
 #include "flume/tank_filler.hpp"
 #include "geometry/mesh_base.hpp"
@@ -204,6 +205,7 @@ FlumeScenario build_flume_scenario(const JobSpec& spec, std::size_t parallel_min
   double released_mass_kg = 0.0;
   std::size_t released_grains = 0;
   double fill_top = 0.0;
+  std::vector<RigidBodyInit> bodies;
   if (particles) {
     for (const ParticleInit& p : *particles) {
       store.add(p);
@@ -213,29 +215,28 @@ FlumeScenario build_flume_scenario(const JobSpec& spec, std::size_t parallel_min
     }
   } else {
     Rng rng(spec.run.seed);
-    const std::vector<GeneratedGrain> grains = generate_grains(spec.species, rng);
+    const GrainShapes shapes(spec.species);
+    const std::vector<GeneratedGrain> grains = generate_grains(spec.species, rng, nullptr, shapes.volume_factors());
+    // Clumps are placed as the spheres that enclose them, so that none overlaps another.
+    const std::vector<GeneratedGrain> placed = shapes.any_clumps() ? shapes.enclosing(grains) : grains;
     std::vector<Vec3> positions;
     if (geometry.release) {
       TankFillSettings fill;
       const ReleaseArea& area = *geometry.release;
       fill.footprint = [&area](double u, double c, double clearance) { return area.allows(u, c, clearance); };
-      positions = place_grains_in_region(grains, geometry.tank, rng, nullptr, fill);
-      if (const double top = fill_top_height_m(positions, grains, geometry.tank); top > geometry.tank.height_m)
+      positions = place_grains_in_region(placed, geometry.tank, rng, nullptr, fill);
+      if (const double top = fill_top_height_m(positions, placed, geometry.tank); top > geometry.tank.height_m)
         throw InvalidInput(
             FieldErrors{{"/flume/release", "the loose fill rises " + std::to_string(top) +
                                                " m above the release area's floor, over its fence: the area is "
                                                "too small for the species' masses"}});
     } else {
-      positions = place_grains(grains, geometry.tank, geometry.profile, rng);
+      positions = place_grains(placed, geometry.tank, geometry.profile, rng);
     }
-    for (std::size_t g = 0; g < grains.size(); ++g) {
-      const ParticleInit p = grain_particle(grains[g], positions[g], spec.species);
-      store.add(p);
-      released_mass_kg += sphere_mass_kg(grains[g].diameter_m, p.density_kg_m3);
-    }
+    bodies = shapes.add_to_store(grains, positions, spec.species, rng, store, released_mass_kg);
     for (const ParticleInit& b : geometry.base_particles) store.add(b);
     released_grains = grains.size();
-    fill_top = fill_top_height_m(positions, grains, geometry.tank);
+    fill_top = fill_top_height_m(positions, placed, geometry.tank);
   }
 
   std::vector<Wall> walls = geometry.walls;
@@ -246,6 +247,7 @@ FlumeScenario build_flume_scenario(const JobSpec& spec, std::size_t parallel_min
       released_grains,
       released_mass_kg,
       fill_top};
+  if (!bodies.empty()) scenario.simulation.attach_rigid_bodies(std::move(bodies));
   for (const SpeciesSpec& s : spec.species) scenario.species_names.push_back(s.name);
   return scenario;
 }
@@ -253,9 +255,11 @@ FlumeScenario build_flume_scenario(const JobSpec& spec, std::size_t parallel_min
 FlumeScenario build_flume_scenario_from_snapshot(const JobSpec& spec, SimulationSnapshot snapshot,
                                                  std::size_t parallel_min_items) {
   ScenarioModel model = scenario_model(spec, parallel_min_items);
-  std::size_t grains = snapshot.particles.moving_count;
+  // A member's mass is its share of its clump's, so the sum over particles is the grains' mass.
+  const std::size_t particles = snapshot.particles.moving_count;
+  const std::size_t grains = particles - snapshot.bodies.member_id.size() + snapshot.bodies.size();
   double mass_kg = 0.0;
-  for (std::size_t i = 0; i < grains; ++i) mass_kg += snapshot.particles.mass_kg[i];
+  for (std::size_t i = 0; i < particles; ++i) mass_kg += snapshot.particles.mass_kg[i];
   std::vector<Wall> walls = model.geometry.walls;
   FlumeScenario scenario{
       std::move(model.geometry),

@@ -23,6 +23,7 @@
 #include "scenario/channel_sample.hpp"
 #include "scenario/flow_outputs.hpp"
 #include "scenario/progress_throttle.hpp"
+#include "simulation/grain_state.hpp"
 #include "spec/job_spec_json.hpp"
 
 namespace scree {
@@ -146,9 +147,8 @@ class FlumeRun {
     }
     // The gate opening: the settled tank (also when it came from a cache or a state file).
     if (progress_.next_frame == 0) {
-      const ParticleStore& p = sim.particles();
-      const std::size_t n = p.moving_count();
-      progress_.release = release_source(p.position_m().first(n), p.radius_m().first(n), p.mass_kg().first(n));
+      gather_grain_state(sim, grains_);
+      progress_.release = release_source(grains_.position_m, grains_.radius_m, grains_.mass_kg);
       if (hooks_.on_settled) hooks_.on_settled(scenario_);
     }
     flow();
@@ -284,10 +284,8 @@ class FlumeRun {
   }
 
   void record_hazard_fields(double flow_time_s) {
-    const ParticleStore& p = scenario_.simulation.particles();
-    const std::size_t n = p.moving_count();
-    hazard_fields_->add_frame(flow_time_s, p.position_m().first(n), p.velocity_m_s().first(n), p.mass_kg().first(n),
-                              p.radius_m().first(n));
+    gather_grain_state(scenario_.simulation, grains_);
+    hazard_fields_->add_frame(flow_time_s, grains_.position_m, grains_.velocity_m_s, grains_.mass_kg, grains_.radius_m);
   }
 
   void record_loads(double flow_time_s) {
@@ -304,25 +302,24 @@ class FlumeRun {
   // 0.5 m below the lowest mesh vertex), or over a side wall (without walls, beyond the flume's
   // width). They are counted, never silently dropped.
   void remove_lost_grains(Simulation& sim) {
-    const ParticleStore& p = sim.particles();
     const FlumeProfile& profile = scenario_.geometry.profile;
-    const std::size_t n = p.moving_count();
+    gather_grain_state(sim, grains_);  // a clump is lost as a whole, judged by its centre of mass
     const double end_x = profile.channel_end_x_m();
     const double half_width = 0.5 * profile.width_m();
-    lost_flags_.assign(n, 0);
+    lost_flags_.assign(sim.particles().moving_count(), 0);
     std::size_t count = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3& x = p.position_m()[i];
+    for (std::size_t g = 0; g < grains_.size(); ++g) {
+      const Vec3& x = grains_.position_m[g];
       const ChannelPoint c = profile.to_channel(x);
-      const double r = p.radius_m()[i];
+      const double r = grains_.radius_m[g];
       const bool below = no_bed_ ? x.z() < lowest_ground_z_m_ - 0.5 : c.height_m < -0.5;
       if (c.x_m > end_x + 2.0 * r || below || std::abs(x.y()) > half_width + 2.0 * r) {
-        lost_flags_[i] = 1;
+        lost_flags_[grains_.particle[g]] = 1;
         ++count;
-        progress_.lost_mass_kg += p.mass_kg()[i];
-        const std::size_t s = p.species()[i];
+        progress_.lost_mass_kg += grains_.mass_kg[g];
+        const std::size_t s = grains_.species[g];
         if (progress_.lost_mass_by_species_kg.size() <= s) progress_.lost_mass_by_species_kg.resize(s + 1, 0.0);
-        progress_.lost_mass_by_species_kg[s] += p.mass_kg()[i];
+        progress_.lost_mass_by_species_kg[s] += grains_.mass_kg[g];
       }
     }
     if (count > 0) {
@@ -385,7 +382,7 @@ class FlumeRun {
     doc.hazard_fields = hazard_fields_;
     doc.loads = loads_;
     RunStats& st = doc.stats;
-    st.particles_moving = sim.particles().moving_count();
+    st.particles_moving = sim.grain_count();  // a clump counts once
     st.particles_fixed = sim.particles().fixed_count();
     st.particles_lost = progress_.lost_grains;
     st.lost_mass_kg = progress_.lost_mass_kg;
@@ -425,6 +422,7 @@ class FlumeRun {
   std::vector<LoadSeries> loads_;
   std::vector<std::pair<std::size_t, std::size_t>> load_walls_;  // each load's walls [first, end)
   std::vector<std::uint8_t> lost_flags_;
+  GrainState grains_;  // scratch: the grains (a clump counts once) for the observables that read them
   // Without the flume's bed (walls "none") a grain is lost 0.5 m below the lowest mesh vertex.
   bool no_bed_ = spec_.flume.walls == "none";
   double lowest_ground_z_m_ = lowest_mesh_z_m(spec_);

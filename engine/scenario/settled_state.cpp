@@ -118,8 +118,18 @@ SettledState capture_settled_state(const FlumeScenario& scenario) {
   return capture_state(scenario.simulation, scenario.species_names, scenario.geometry.gate_walls);
 }
 
+namespace {
+
+// A settled state holds spheres: the clumps of a run would come back as loose spheres.
+constexpr const char* kNoClumpsInStates =
+    "a settled state holds spheres only (its particles are independent grains): a run of clumps can neither write "
+    "nor read one; use the checkpoints or the tank cache, which keep the clumps";
+
+}  // namespace
+
 SettledState capture_state(const Simulation& sim, const std::vector<std::string>& species_names,
                            const std::vector<std::size_t>& gate_walls) {
+  if (!sim.rigid_bodies().empty()) throw InvalidInput(FieldErrors{{"/species", kNoClumpsInStates}});
   const ParticleStore& p = sim.particles();
   SettledState s;
   s.time_s = sim.time_s();
@@ -269,6 +279,9 @@ FlumeScenario build_flume_scenario_from_state(const JobSpec& spec, const Settled
                                               std::size_t parallel_min_items) {
   const std::size_t material_count = spec.species.size() + 2;  // species, base, walls
   FieldErrors errors;
+  for (std::size_t k = 0; k < spec.species.size(); ++k)
+    if (spec.species[k].shape) errors.push_back({"/species/" + std::to_string(k) + "/shape", kNoClumpsInStates});
+  throw_if_any(errors);
   std::vector<ParticleInit> particles;
   particles.reserve(state.particles.size());
   for (std::size_t k = 0; k < state.particles.size(); ++k) {

@@ -556,7 +556,7 @@ Diagnostics Simulation::diagnostics() const {
   const auto m = particles_.mass_kg();
   const auto inertia = particles_.inertia_kg_m2();
   d.time_s = time_s_;
-  d.moving_particles = nm;
+  d.moving_particles = grain_count();  // a clump counts once
   // A member of a rigid body has no energy of its own: its body's counts (members have zero inertia).
   const bool bodies = !bodies_.empty();
   d.kinetic_energy_translational_j = deterministic_sum(nm, [&](std::size_t i) {

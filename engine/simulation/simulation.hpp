@@ -61,7 +61,7 @@ struct SimulationSettings {
 
 struct Diagnostics {
   double time_s = 0.0;
-  std::size_t moving_particles = 0;
+  std::size_t moving_particles = 0;  // grains: a rigid body (clump) counts once, its contact points each
   double kinetic_energy_translational_j = 0.0;
   double kinetic_energy_rotational_j = 0.0;
   double kinetic_energy_total_j() const { return kinetic_energy_translational_j + kinetic_energy_rotational_j; }
@@ -120,6 +120,8 @@ class Simulation {
   // bodies, a mass or inertia not finite and > 0, or a state that is not finite.
   void attach_rigid_bodies(std::vector<RigidBodyInit> bodies);
   const RigidBodies& rigid_bodies() const { return bodies_; }
+  // Grains: the moving particles that are no member of a body, plus the bodies.
+  std::size_t grain_count() const;
   // Per moving particle: the body it is a member of, or kNoBody.
   static constexpr std::uint32_t kNoBody = 0xffffffffu;
   std::span<const std::uint32_t> body_of_particle() const { return body_of_particle_; }

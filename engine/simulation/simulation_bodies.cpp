@@ -16,6 +16,8 @@ namespace {
 FieldErrors validate_body(const RigidBodyInit& b, const std::string& ptr) {
   FieldErrors errors;
   if (b.member_ids.empty()) errors.push_back({ptr + "/member_ids", "must name at least one particle"});
+  if (!(b.grain_radius_m >= 0.0) || !std::isfinite(b.grain_radius_m))
+    errors.push_back({ptr + "/grain_radius_m", "must be a finite number >= 0 m"});
   if (!(b.mass_kg > 0.0) || !std::isfinite(b.mass_kg))
     errors.push_back({ptr + "/mass_kg", "must be a finite number > 0 kg"});
   if (!(b.principal_inertia_kg_m2.array() > 0.0).all() || !b.principal_inertia_kg_m2.allFinite())
@@ -86,12 +88,22 @@ void Simulation::attach_rigid_bodies(std::vector<RigidBodyInit> inits) {
       particles_.make_rigid_member(i, init.mass_kg * std::pow(r[i], 3) / volume_sum);
     }
     bodies_.member_start.push_back(static_cast<std::uint32_t>(bodies_.member_id.size()));
+    double enclosing_m = 0.0;
+    for (const ParticleId id : init.member_ids) {
+      const std::uint32_t i = index_by_id[id];
+      enclosing_m = std::max(enclosing_m, (x[i] - init.center_of_mass_m).norm() + r[i]);
+    }
+    bodies_.grain_radius_m.push_back(init.grain_radius_m > 0.0 ? init.grain_radius_m : enclosing_m);
   }
   index_body_members();
   // The members' positions and velocities from their bodies (an exact placement).
   const double no_limit = std::numeric_limits<double>::infinity();
   kick_and_drift_bodies(0.0, false, no_limit);
   refresh();
+}
+
+std::size_t Simulation::grain_count() const {
+  return particles_.moving_count() - bodies_.member_id.size() + bodies_.size();
 }
 
 void Simulation::index_body_members() {
@@ -206,6 +218,7 @@ void Simulation::remove_flagged_bodies(std::vector<std::uint8_t>& flags) {
     kept.angular_momentum_kg_m2_s.push_back(bodies_.angular_momentum_kg_m2_s[b]);
     kept.orientation.push_back(bodies_.orientation[b]);
     kept.mass_kg.push_back(bodies_.mass_kg[b]);
+    kept.grain_radius_m.push_back(bodies_.grain_radius_m[b]);
     kept.principal_inertia_kg_m2.push_back(bodies_.principal_inertia_kg_m2[b]);
     kept.force_n.push_back(bodies_.force_n[b]);
     kept.torque_n_m.push_back(bodies_.torque_n_m[b]);

@@ -44,6 +44,7 @@ void write_bodies(ArchiveWriter& out, const RigidBodies& b) {
   for (const Quaternion& q : b.orientation) quaternions.insert(quaternions.end(), {q.w(), q.x(), q.y(), q.z()});
   out.vector(quaternions);
   out.vector(b.mass_kg);
+  out.vector(b.grain_radius_m);
   out.vector(b.member_start);
   out.vector(b.member_id);
 }
@@ -57,11 +58,13 @@ RigidBodies read_bodies(ArchiveReader& in) {
   for (std::size_t k = 0; k + 3 < quaternions.size(); k += 4)
     b.orientation.emplace_back(quaternions[k], quaternions[k + 1], quaternions[k + 2], quaternions[k + 3]);
   b.mass_kg = in.vector<double>(kMaxEntries);
+  b.grain_radius_m = in.vector<double>(kMaxEntries);
   b.member_start = in.vector<std::uint32_t>(kMaxEntries);
   b.member_id = in.vector<ParticleId>(kMaxEntries);
   const std::size_t n = b.mass_kg.size();
-  bool ok = quaternions.size() == 4 * n && b.member_start.size() == n + 1 && b.member_start.front() == 0 &&
-            b.member_start.back() == b.member_id.size() && b.member_offset_m.size() == b.member_id.size();
+  bool ok = quaternions.size() == 4 * n && b.grain_radius_m.size() == n && b.member_start.size() == n + 1 &&
+            b.member_start.front() == 0 && b.member_start.back() == b.member_id.size() &&
+            b.member_offset_m.size() == b.member_id.size();
   for (const auto* v : {&b.center_of_mass_m, &b.velocity_m_s, &b.angular_momentum_kg_m2_s, &b.principal_inertia_kg_m2,
                         &b.force_n, &b.torque_n_m})
     ok = ok && v->size() == n;

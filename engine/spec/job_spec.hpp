@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/clump_library.hpp"
+
 namespace scree {
 
 struct TankSpec {
@@ -124,6 +126,15 @@ struct SieveClass {
   bool operator==(const SieveClass&) const = default;
 };
 
+// A grain made of rigidly joined spheres (a clump; bodies/clump_shape.hpp): a shape of the library
+// or spheres of one's own. Each grain is the shape scaled so that its sieve size (the smallest
+// circular hole it passes through) is the diameter drawn from the species' distribution.
+struct GrainShapeSpec {
+  std::string clump;                 // a library shape (core/clump_library.hpp), or "" when spheres are given
+  std::vector<ClumpSphere> spheres;  // a shape of one's own: centres and radii at any scale (m)
+  bool operator==(const GrainShapeSpec&) const = default;
+};
+
 struct SpeciesSpec {
   std::string name;
   double mass_kg = 0.0;
@@ -135,6 +146,7 @@ struct SpeciesSpec {
   double diameter_max_m = 0.0;
   std::vector<SieveClass> sieve_classes;
   std::optional<MaterialSpec> material;  // overrides the job's elastic material for this species
+  std::optional<GrainShapeSpec> shape;   // absent: spheres
 
   bool operator==(const SpeciesSpec&) const = default;
 };

@@ -1,5 +1,6 @@
 // to_json: the full job document, every default written out, in the layout of
-// schemas/job.schema.json. A species' material appears only when it overrides the job's.
+// schemas/job.schema.json. A species' material appears only when it overrides the job's, its shape
+// only for clumps.
 #include "spec/job_spec_json.hpp"
 #include "spec/job_spec_sections.hpp"
 #include "spec/repose_json.hpp"
@@ -35,6 +36,16 @@ json species_json(const SpeciesSpec& s) {
               {"diameter_max_m", s.diameter_max_m},
               {"sieve_classes", std::move(classes)}};
   if (s.material) out["material"] = material_json(*s.material);
+  if (s.shape) {
+    if (!s.shape->clump.empty()) {
+      out["shape"] = {{"clump", s.shape->clump}};
+    } else {
+      json spheres = json::array();
+      for (const ClumpSphere& m : s.shape->spheres)
+        spheres.push_back({{"center_m", m.center_m}, {"radius_m", m.radius_m}});
+      out["shape"] = {{"spheres", std::move(spheres)}};
+    }
+  }
   return out;
 }
 

@@ -134,6 +134,27 @@ bool ObjectReader::choice(std::string_view key, std::string& out, std::initializ
   return true;
 }
 
+bool ObjectReader::finite_triple(std::string_view key, std::array<double, 3>& out, std::string_view unit, Need need) {
+  const nlohmann::json* v = present(key, need);
+  if (v == nullptr) return need == Need::optional && usable_;
+  if (!v->is_array() || v->size() != 3) {
+    error(key, "must be three finite numbers (" + std::string(unit) + ")");
+    return false;
+  }
+  bool ok = true;
+  std::array<double, 3> values = out;
+  for (std::size_t d = 0; d < 3; ++d) {
+    if ((*v)[d].is_number() && std::isfinite((*v)[d].get<double>())) {
+      values[d] = (*v)[d].get<double>();
+    } else {
+      errors_.push_back({child_pointer(pointer_to(key), d), "must be a finite number (" + std::string(unit) + ")"});
+      ok = false;
+    }
+  }
+  if (ok) out = values;
+  return ok;
+}
+
 const nlohmann::json* ObjectReader::child(std::string_view key, Need need) { return present(key, need); }
 
 const nlohmann::json* ObjectReader::array(std::string_view key, Need need) {

@@ -2,6 +2,7 @@
 // Reading one JSON object field by field while collecting every problem as a FieldError with the
 // RFC 6901 pointer of the bad field. A reader marks the keys it consumes; finish() reports the
 // rest as unknown (typos). Absent optional fields leave the caller's default in place.
+#include <array>
 #include <cstdint>
 #include <initializer_list>
 #include <string>
@@ -60,6 +61,9 @@ class ObjectReader {
   bool unsigned_integer(std::string_view key, std::uint64_t& out, Need need = Need::optional);
   bool string(std::string_view key, std::string& out, Need need = Need::optional);
   bool choice(std::string_view key, std::string& out, std::initializer_list<std::string_view> allowed);
+  // Three finite numbers [a, b, c] (a position or velocity); `unit` names them in messages ("m/s").
+  bool finite_triple(std::string_view key, std::array<double, 3>& out, std::string_view unit,
+                     Need need = Need::optional);
 
   // A child value of any type, marked as known; nullptr when absent (or the object is unusable).
   // `need` == required reports an absent key.

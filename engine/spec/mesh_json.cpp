@@ -128,18 +128,7 @@ void parse_mesh_contact(const nlohmann::json* value, const std::string& pointer,
 
 // velocity_m_s, motion_start_s, motion_end_s (> motion_start_s), removal_time_s.
 void parse_mesh_schedule(ObjectReader& r, MeshSpec& mesh) {
-  if (const nlohmann::json* v = r.child("velocity_m_s")) {
-    if (!v->is_array() || v->size() != 3) {
-      r.error("velocity_m_s", "must be [vx, vy, vz]: three finite numbers (m/s)");
-    } else {
-      for (std::size_t d = 0; d < 3; ++d) {
-        if ((*v)[d].is_number() && std::isfinite((*v)[d].get<double>()))
-          mesh.velocity_m_s[d] = (*v)[d].get<double>();
-        else
-          r.errors().push_back({child_pointer(r.pointer_to("velocity_m_s"), d), "must be a finite number (m/s)"});
-      }
-    }
-  }
+  r.finite_triple("velocity_m_s", mesh.velocity_m_s, "m/s");
   r.number("motion_start_s", mesh.motion_start_s, Bounds::non_negative());
   if (r.has("motion_end_s")) {
     double end_s = 0.0;

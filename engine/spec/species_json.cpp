@@ -85,6 +85,43 @@ void apply_sieve_envelope(ObjectReader& r, SpeciesSpec& species, bool min_ok, bo
   species.diameter_max_m = max_m;
 }
 
+// shape: {"clump": NAME} or {"spheres": [{"center_m": [x, y, z], "radius_m": r}, ...]}, one of the two.
+std::optional<GrainShapeSpec> parse_shape(const nlohmann::json* value, const std::string& pointer,
+                                          FieldErrors& errors) {
+  ObjectReader r(value, pointer, errors);
+  if (!r.usable()) return std::nullopt;
+  GrainShapeSpec shape;
+  const bool has_clump = r.has("clump"), has_spheres = r.has("spheres");
+  bool ok = true;
+  if (r.string("clump", shape.clump) && has_clump && !clump_library_spheres(shape.clump)) {
+    r.error("clump", "names no clump shape of the library (" + clump_library_list() + ")");
+    ok = false;
+  }
+  if (const nlohmann::json* list = r.array("spheres")) {
+    for (std::size_t k = 0; k < list->size(); ++k) {
+      ObjectReader sr(&(*list)[k], child_pointer(r.pointer_to("spheres"), k), errors);
+      ClumpSphere sphere;
+      ok = sr.finite_triple("center_m", sphere.center_m, "m", Need::required) && ok;
+      ok = sr.number("radius_m", sphere.radius_m, Bounds::positive(), Need::required) && ok;
+      ok = sr.usable() && ok;
+      sr.finish();
+      shape.spheres.push_back(sphere);
+    }
+  }
+  r.finish();
+  if (has_clump == has_spheres) {
+    errors.push_back({pointer, "must give exactly one of clump (a library shape: " + clump_library_list() +
+                                   ") and spheres (a shape of one's own)"});
+    return std::nullopt;
+  }
+  if (has_spheres && ok) {
+    const std::size_t before = errors.size();
+    for (FieldError& e : validate_clump_spheres(shape.spheres, pointer)) errors.push_back(std::move(e));
+    ok = errors.size() == before;
+  }
+  return ok ? std::optional<GrainShapeSpec>(std::move(shape)) : std::nullopt;
+}
+
 SpeciesSpec parse_species(const nlohmann::json& value, const std::string& pointer, const MaterialSpec& job_material,
                           FieldErrors& errors) {
   SpeciesSpec species;
@@ -115,6 +152,8 @@ SpeciesSpec parse_species(const nlohmann::json& value, const std::string& pointe
       species.material = override_material;
     }
   }
+  if (const nlohmann::json* shape = r.child("shape"); shape != nullptr)
+    species.shape = parse_shape(shape, r.pointer_to("shape"), errors);
   r.finish();
 
   if (uniform) {

@@ -144,7 +144,9 @@ TEST(JobSchema, DefaultsAreThoseOfTheStructs) {
                                                   "/flume/meshes/*/contact/cohesion_energy_density_j_m3",
                                                   "/observables/hazard_fields",
                                                   "/observables/hazard_fields/extent_m",
-                                                  "/flume/walls"};
+                                                  "/flume/walls",
+                                                  "/species/*/shape/clump",
+                                                  "/species/*/shape/spheres"};
   int compared = 0;
   for (const auto& f : schema_fields()) {
     if (f.is_item || f.pattern.empty()) continue;

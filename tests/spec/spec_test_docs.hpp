@@ -57,11 +57,13 @@ inline JobSpec full_spec() {
   large.diameter_min_m = 0.04;
   large.diameter_max_m = 0.06;
   large.material = MaterialSpec{5e8, 0.2};
+  large.shape = GrainShapeSpec{"", {{{0.0, 0.0, 0.0}, 1.0}, {{1.2, 0.0, 0.0}, 0.7}}};
   SpeciesSpec small;
   small.name = "small_1";
   small.mass_kg = 20.0;
   small.diameter_min_m = 0.01;
   small.diameter_max_m = 0.02;
+  small.shape = GrainShapeSpec{"angular", {}};
   spec.species = {large, small};
   spec.contact = {"scree",    "cdt",           "liggghts",       "spring_only",
                   "liggghts", {0.6, 0.1, 0.3}, {0.2, 0.15, 0.4}, {0.25, 0.05, 1.0}};
