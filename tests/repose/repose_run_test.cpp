@@ -57,6 +57,20 @@ TEST(ReposeRun, TheAngleGrowsWithRollingFriction) {
   }
 }
 
+TEST(ReposeRun, AHeapOfAngularClumpsStandsSteeperThanOneOfSpheresAtTheSameFriction) {
+  // Without rolling resistance spheres roll off into a low heap; clumps of four spheres cannot
+  // roll, and interlock: shape alone raises the angle (the stand-in the paper's mu_r replaces).
+  const ReposeResult spheres = run_repose_job(tiny_heap(0.5, 0.0), one_thread());
+  JobSpec clumps = tiny_heap(0.5, 0.0);
+  clumps.species[0].shape = GrainShapeSpec{"angular", {}};
+  const ReposeResult angular = run_repose_job(clumps, one_thread());
+  ASSERT_TRUE(spheres.angle.angle_deg.has_value());
+  ASSERT_TRUE(angular.angle.angle_deg.has_value());
+  EXPECT_EQ(angular.stats.ended_by, EndedBy::at_rest);
+  EXPECT_GT(*angular.angle.angle_deg, *spheres.angle.angle_deg + 5.0);
+  EXPECT_EQ(angular.stats.grains_on_plate + angular.stats.grains_lost, angular.stats.grains);
+}
+
 TEST(ReposeRun, OneAndTwoThreadsGiveTheSameBits) {
   // A quarter of the grains and a fast lift: a short run that still settles, lifts and spreads.
   JobSpec spec = tiny_heap(0.5, 0.2);
