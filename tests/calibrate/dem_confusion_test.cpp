@@ -9,6 +9,9 @@
 //   cohesion  grain-grain and grain-base cohesion 2e4 J/m^3 hidden, cohesion in the library: named
 //   outside   the same cohesion hidden, the library without it (an effect outside the library:
 //             any name is a wrong one; unexplained or drift are honest answers)
+//   shape     the measurement made with angular clumps (four spheres, no rolling resistance), the
+//             model with spheres, the library unchanged (issue 20): rolling resistance, shape's
+//             stand-in, is the right name; unexplained is honest; any other name is wrong
 // SCREE_DEM_TRIALS=N trials per row (skipped when unset); SCREE_DEM_FIRST=K the first trial index
 // (default 0), so that two processes can share a row; SCREE_DEM_SEEDS=K the workflow's seeds per
 // design point (default 5, dem_trial_setup.hpp). Prints one line per trial and the table
@@ -16,6 +19,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -37,11 +42,13 @@ struct Row {
   double cohesion_j_m3 = 0.0;  // hidden sjkr cohesion energy density of grain-grain and grain-base contacts
   bool cohesion_in_library = false;
   std::uint64_t first_index = 0;  // trial k of this row is measured with seeds from first_index + k
+  std::string clump_shape;        // the measurement's grains as this library clump ("" : spheres)
   double truth_value() const { return truth_effect == "cohesion" ? cohesion_j_m3 : rolling_friction; }
 };
 
 struct Outcome {
   std::string kind, effects, reason;
+  std::string calibrated;  // "id value [lo, hi]" of each calibrated parameter
   double chi2_after = 0.0, chi2_after_critical = 0.0;
   bool truth_named = false, wrong_named = false, in_interval = false, shrank = false;
   double w1_before = 0.0, w1_after = 0.0;
@@ -53,6 +60,8 @@ Outcome run_trial(const JobSpec& base, const Row& row, std::uint64_t index) {
   truth.contact.flow_base.friction *= row.base_friction_factor;
   truth.contact.flow_flow.cohesion_energy_density_j_m3 = row.cohesion_j_m3;
   truth.contact.flow_base.cohesion_energy_density_j_m3 = row.cohesion_j_m3;
+  if (!row.clump_shape.empty())
+    for (SpeciesSpec& s : truth.species) s.shape = GrainShapeSpec{row.clump_shape, {}};
   truth.run.seed = 50000 + index;  // never a seed of the workflow's own runs (1001.., 9001..)
   const testing::MeasurementNoise weighing = testing::dem_trial_weighing();
   const Simulator dem = dem_simulator();
@@ -77,10 +86,17 @@ Outcome run_trial(const JobSpec& base, const Row& row, std::uint64_t index) {
       !row.truth_effect.empty() && std::find(r.effects.begin(), r.effects.end(), row.truth_effect) != r.effects.end();
   o.truth_named = (names || r.kind == VerdictKind::ambiguous) && truth_in;
   o.wrong_named = names && !truth_in;
-  if (o.truth_named)
+  // Shape has no value of its own to recover: the stand-in's calibrated value is only reported.
+  if (o.truth_named && row.clump_shape.empty())
     for (const CalibratedParameter& cp : r.calibrated)
       if (cp.id == row.truth_effect && cp.interval_lo && cp.interval_hi)
         o.in_interval = *cp.interval_lo <= row.truth_value() && row.truth_value() <= *cp.interval_hi;
+  for (const CalibratedParameter& cp : r.calibrated) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " %s %.4g [%.4g, %.4g]", cp.id.c_str(), cp.value, cp.interval_lo.value_or(NAN),
+                  cp.interval_hi.value_or(NAN));
+    o.calibrated += buf;
+  }
   o.shrank = r.gap_shrank;
   if (r.gap_before.w1_m.contains("all")) o.w1_before = r.gap_before.w1_m.at("all").mean;
   if (r.gap_after.w1_m.contains("all")) o.w1_after = r.gap_after.w1_m.at("all").mean;
@@ -110,12 +126,13 @@ TEST(DemCalibrationTrials, ConfusionMatrix) {
   const char* env_first = std::getenv("SCREE_DEM_FIRST");
   const std::uint64_t first = env_first ? std::strtoull(env_first, nullptr, 10) : 0;
   const char* env_rows = std::getenv("SCREE_DEM_ROWS");
-  const std::vector<Row> all = {{"none", "", "no_discrepancy", 0.0, 1.0, 0.0, false, 0},
-                                {"rolling", "rolling_resistance", "named", 0.3, 1.0, 0.0, false, 1000},
-                                {"rolling2", "rolling_resistance", "named", 0.15, 1.0, 0.0, false, 2000},
-                                {"drift", "", "calibration_drift", 0.0, 1.2, 0.0, false, 3000},
-                                {"cohesion", "cohesion", "named", 0.0, 1.0, 2e4, true, 4000},
-                                {"outside", "", "unexplained", 0.0, 1.0, 2e4, false, 5000}};
+  const std::vector<Row> all = {{"none", "", "no_discrepancy", 0.0, 1.0, 0.0, false, 0, ""},
+                                {"rolling", "rolling_resistance", "named", 0.3, 1.0, 0.0, false, 1000, ""},
+                                {"rolling2", "rolling_resistance", "named", 0.15, 1.0, 0.0, false, 2000, ""},
+                                {"drift", "", "calibration_drift", 0.0, 1.2, 0.0, false, 3000, ""},
+                                {"cohesion", "cohesion", "named", 0.0, 1.0, 2e4, true, 4000, ""},
+                                {"outside", "", "unexplained", 0.0, 1.0, 2e4, false, 5000, ""},
+                                {"shape", "rolling_resistance", "named", 0.0, 1.0, 0.0, false, 6000, "angular"}};
   const std::vector<std::string> wanted = split(env_rows ? env_rows : "none,rolling,rolling2,drift,cohesion,outside");
   const JobSpec base = testing::dem_trial_flume();
   std::cout
@@ -138,7 +155,8 @@ TEST(DemCalibrationTrials, ConfusionMatrix) {
       shrank += o.shrank;
       std::cout << "trial " << row.id << " " << index << ": " << o.kind << (o.effects.empty() ? "" : " " + o.effects)
                 << " W1 " << o.w1_before << " -> " << o.w1_after << " validation chi2 " << o.chi2_after << " (critical "
-                << o.chi2_after_critical << ")" << (o.kind == row.expected_kind ? "" : ": " + o.reason) << "\n"
+                << o.chi2_after_critical << ")" << (o.calibrated.empty() ? "" : ";" + o.calibrated)
+                << (o.kind == row.expected_kind ? "" : ": " + o.reason) << "\n"
                 << std::flush;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -237,6 +237,15 @@ async function main() {
   await setField(page, '/species/0/diameter_min_m', 0.04);
   await waitValid(page);
 
+  begin('submit: grains as clumps of the library, accepted by the server, then spheres again');
+  const shape = '[data-pointer="/species/0/shape/clump"]';
+  await page.selectOption(shape, 'angular');
+  await waitValid(page);
+  const shaped = await page.evaluate(() => document.querySelector('[data-pointer="/species/0/shape/clump"]').value);
+  if (shaped !== 'angular') throw new Error(`the shape select shows "${shaped}"`);
+  await page.selectOption(shape, '');
+  await waitValid(page);
+
   begin('submit: a short run (0.3 s flow, 0.2 s settling)');
   await setField(page, '/name', 'web-e2e-quick');
   await setField(page, '/run/end_time_s', 0.3);

@@ -102,6 +102,29 @@ export function buildSpecForm(spec, schema, onChange) {
     return f.wrap;
   }
 
+  // A species' grain shape: spheres (no shape), a clump of the library, or (kept as it is) spheres
+  // of the spec's own. Bound to <species>/shape/clump for the server's error pointers.
+  function shapeField(speciesPointer) {
+    const pointer = `${speciesPointer}/shape/clump`;
+    const node = schema ? schemaAt(schema, pointer) : null;
+    const shape = getAt(spec, `${speciesPointer}/shape`);
+    const own = shape && Array.isArray(shape.spheres);
+    const value = shape && typeof shape.clump === 'string' ? shape.clump : undefined;
+    const choices = (node && node.enum) || (value !== undefined ? [value] : []);
+    const input = h('select', {},
+      h('option', { value: '', selected: !shape }, 'spheres'),
+      own ? h('option', { value: '__own__', selected: true }, 'own clump (as in the spec)') : [],
+      choices.map((c) => h('option', { value: c, selected: c === value }, `clump: ${c}`)));
+    input.addEventListener('change', () => {
+      if (input.value === '') setAt(spec, `${speciesPointer}/shape`, undefined);
+      else if (input.value !== '__own__') setAt(spec, `${speciesPointer}/shape`, { clump: input.value });
+      onChange('value');
+    });
+    const f = field({ label: 'Grain shape', input, hint: hintFor(`${speciesPointer}/shape`) });
+    register(pointer, input, f.error);
+    return f.wrap;
+  }
+
   function group(pointer, legend, ...children) {
     const error = h('p', { class: 'field-error' });
     const el = h('fieldset', { dataset: { pointerGroup: pointer } }, h('legend', {}, legend), error, ...children);
@@ -144,6 +167,7 @@ export function buildSpecForm(spec, schema, onChange) {
       numberField(`${p}/density_kg_m3`, 'Density (kg/m\u00b3)'),
       numberField(`${p}/diameter_min_m`, 'Smallest diameter (m)'),
       numberField(`${p}/diameter_max_m`, 'Largest diameter (m)'),
+      shapeField(p),
     ],
     (list) => ({ name: `species${list.length + 1}`, mass_kg: 1.0, density_kg_m3: 2650, distribution: 'uniform', diameter_min_m: 0.01, diameter_max_m: 0.02 }),
     1);
