@@ -319,5 +319,25 @@ TEST_F(ClientResults, TheGullyExampleRunsThroughTheServerToMappedGeoTiffs) {
   }
 }
 
+TEST_F(ClientResults, AJobOfClumpsRunsThroughTheServerAndCountsEachClumpOnce) {
+  nlohmann::json spec = tiny_spec("clumps");
+  for (auto& species : spec["species"]) species["shape"] = {{"clump", "angular"}};
+  const ClientRun submitted = client({"submit", write_json(dir(), "clumps.json", spec), "--wait"});
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.err;
+  const std::string id = submitted.out.substr(0, submitted.out.find('\n'));
+  const ClientRun run = client({"result", id});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json doc = nlohmann::json::parse(run.out);
+  EXPECT_EQ(doc["spec"]["species"][0]["shape"], nlohmann::json({{"clump", "angular"}}));
+  // Four spheres per clump in the engine, one grain per clump in the result.
+  const double grains = doc["stats"]["particles_moving"].get<double>() + doc["stats"]["particles_lost"].get<double>();
+  EXPECT_GT(grains, 0.0);
+  double deposit_kg = 0.0;
+  for (const auto& m : doc["deposit"]["mass_kg"]["all"]) deposit_kg += m.get<double>();
+  double released_kg = 0.0;
+  for (const auto& s : spec["species"]) released_kg += s["mass_kg"].get<double>();
+  EXPECT_NEAR(deposit_kg + doc["stats"]["lost_mass_kg"].get<double>(), released_kg, 0.1 * released_kg);
+}
+
 }  // namespace
 }  // namespace scree::client::test
