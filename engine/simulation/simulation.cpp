@@ -139,6 +139,14 @@ struct DriftArrays {
   const Vec3* position_at_build;  // positions at the last list build (m)
 };
 
+DriftArrays drift_arrays(ParticleStore& p, std::vector<Vec3>& eval_v, std::vector<Vec3>& eval_w,
+                         const std::vector<Vec3>& position_at_build) {
+  return {
+      p.position_m().data(), p.velocity_m_s().data(),        p.angular_velocity_rad_s().data(),    p.force_n().data(),
+      p.torque_n_m().data(), p.inverse_mass_per_kg().data(), p.inverse_inertia_per_kg_m2().data(), eval_v.data(),
+      eval_w.data(),         position_at_build.data()};
+}
+
 // Half kick and drift of particles [begin, end) (velocity Verlet, Allen & Tildesley 2017,
 // "Computer Simulation of Liquids", 2nd ed., sec. 3.2.1); true when one of them has moved more
 // than half the skin since the list was built. Takes everything by value: as a lambda capturing
@@ -169,27 +177,12 @@ void Simulation::step() {
   }
   const double dt = dt_s_;
   const double half = 0.5 * dt;
-  auto x = particles_.position_m();
-  auto v = particles_.velocity_m_s();
-  auto w = particles_.angular_velocity_rad_s();
-  const auto f = particles_.force_n();
-  const auto t = particles_.torque_n_m();
-  const auto inv_m = particles_.inverse_mass_per_kg();
-  const auto inv_i = particles_.inverse_inertia_per_kg_m2();
   const bool synchronized = settings_.integrator == Integrator::synchronized_verlet;
   // The drift also checks the Verlet-list displacement (one parallel loop, one barrier, instead
   // of a second pass over the positions).
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-  DriftArrays arrays{x.data(),
-                     v.data(),
-                     w.data(),
-                     f.data(),
-                     t.data(),
-                     inv_m.data(),
-                     inv_i.data(),
-                     eval_velocity_m_s_.data(),
-                     eval_angular_velocity_rad_s_.data(),
-                     position_at_build_m_.data()};
+  const DriftArrays arrays =
+      drift_arrays(particles_, eval_velocity_m_s_, eval_angular_velocity_rad_s_, position_at_build_m_);
   // The walls first: the drift reads no wall, so they may move (and go) before it as well as
   // after, and the step needs the rebuild decision before its forces.
   const bool walls_rebuild = advance_clock_and_walls(dt);
@@ -225,16 +218,8 @@ void Simulation::step_with_bodies() {
   const double half = 0.5 * dt;
   const bool synchronized = settings_.integrator == Integrator::synchronized_verlet;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-  DriftArrays arrays{particles_.position_m().data(),
-                     particles_.velocity_m_s().data(),
-                     particles_.angular_velocity_rad_s().data(),
-                     particles_.force_n().data(),
-                     particles_.torque_n_m().data(),
-                     particles_.inverse_mass_per_kg().data(),
-                     particles_.inverse_inertia_per_kg_m2().data(),
-                     eval_velocity_m_s_.data(),
-                     eval_angular_velocity_rad_s_.data(),
-                     position_at_build_m_.data()};
+  const DriftArrays arrays =
+      drift_arrays(particles_, eval_velocity_m_s_, eval_angular_velocity_rad_s_, position_at_build_m_);
   const bool walls_rebuild = advance_clock_and_walls(dt);
   const bool team = step_uses_team();
   std::atomic<bool> moved_far{false};
