@@ -143,18 +143,21 @@ bool Simulation::kick_and_drift_bodies(double dt_s, bool synchronized, double li
     B.center_of_mass_m[b] += dt_s * B.velocity_m_s[b];
     if (dt_s > 0.0)
       rotate_free_rigid_body(B.orientation[b], B.angular_momentum_kg_m2_s[b], B.principal_inertia_kg_m2[b], dt_s);
-    const Quaternion& q = B.orientation[b];
-    const Vec3 omega = B.angular_velocity_rad_s(b);
+    // The rotation matrix once: omega = R I^-1 R^T L, the members' arms R b.
+    const Eigen::Matrix3d rotation = B.orientation[b].toRotationMatrix();
+    const Vec3 inverse_inertia = B.principal_inertia_kg_m2[b].cwiseInverse();
+    auto omega_of = [&](const Vec3& l) {
+      return Vec3(rotation * Vec3((rotation.transpose() * l).cwiseProduct(inverse_inertia)));
+    };
+    const Vec3 omega = omega_of(B.angular_momentum_kg_m2_s[b]);
     // What the next forces see: the predicted full-step velocities (synchronised scheme) or the
     // half-step ones (standard velocity Verlet), as for particles.
     const Vec3 eval_v = synchronized ? Vec3(B.velocity_m_s[b] + dv) : B.velocity_m_s[b];
-    const Vec3 eval_omega =
-        synchronized ? rigid_angular_velocity_rad_s(q, B.angular_momentum_kg_m2_s[b] + dl, B.principal_inertia_kg_m2[b])
-                     : omega;
+    const Vec3 eval_omega = synchronized ? omega_of(B.angular_momentum_kg_m2_s[b] + dl) : omega;
     bool far = false;
     for (std::uint32_t k = B.member_start[b]; k < B.member_start[b + 1]; ++k) {
       const std::uint32_t i = B.member_index[k];
-      const Vec3 arm = q * B.member_offset_m[k];
+      const Vec3 arm = rotation * B.member_offset_m[k];
       x[i] = B.center_of_mass_m[b] + arm;
       v[i] = B.velocity_m_s[b] + omega.cross(arm);
       w[i] = omega;

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "bodies/clump_placement.hpp"
 #include "core/rng.hpp"
 #include "engine/test_scene.hpp"
 
@@ -54,16 +55,32 @@ std::vector<Wall> closed_box(double length_m) {
 // A granular gas in a closed 0.1 m box over a bed of fixed spheres: 512 moving grains of 3-4.5 mm
 // at up to 1 m/s, no gravity, elastic (restitution 1): the grains keep moving, the lists are
 // rebuilt often, and the number of listed pairs stays about the same (≈ 220) once it has mixed.
-Simulation make_gas(int threads) {
+// With clumps: every other grain a two-sphere clump of 6 mm sieve size (members 3 mm) spinning.
+Simulation make_gas(int threads, bool clumps = false) {
   omp_set_num_threads(threads);
   Rng rng(11);
   ParticleStore store;
+  const ClumpShape pair = scaled_to_sieve_diameter(clump_library_shape("elongated", ""), 0.006);
+  const ClumpMassProperties pair_props = clump_mass_properties(pair);
+  std::vector<ClumpPlacement> placements;
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 8; ++j)
-      for (int k = 0; k < 8; ++k)
-        store.add(test::sphere(Vec3(0.008 + 0.012 * i, 0.008 + 0.012 * j, 0.016 + 0.0105 * k),
-                               rng.uniform(0.003, 0.0045), 2650,
-                               Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))));
+      for (int k = 0; k < 8; ++k) {
+        const Vec3 at(0.008 + 0.012 * i, 0.008 + 0.012 * j, 0.016 + 0.0105 * k);
+        const Vec3 v(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        if (clumps && (i + j + k) % 2 == 0) {
+          ClumpPose pose;
+          pose.center_of_mass_m = at;
+          pose.orientation =
+              Quaternion(Eigen::AngleAxisd(rng.uniform(0, 3), Vec3(1, rng.uniform(-1, 1), 0.5).normalized()));
+          pose.velocity_m_s = v;
+          pose.angular_velocity_rad_s = Vec3(rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-50, 50));
+          placements.push_back(place_clump(pair, pair_props, 2650, pose));
+        } else {
+          store.add(test::sphere(at, rng.uniform(0.003, 0.0045), 2650, v));
+        }
+      }
+  std::vector<RigidBodyInit> bodies = add_clumps(store, placements);
   for (int i = 0; i < 20; ++i)
     for (int j = 0; j < 20; ++j) {
       ParticleInit base = test::sphere(Vec3(0.0025 + 0.005 * i, 0.0025 + 0.005 * j, 0.0025), 0.0025, 2650);
@@ -74,12 +91,14 @@ Simulation make_gas(int threads) {
   s.gravity_m_s2 = Vec3::Zero();
   s.rolling_model = RollingModel::epsd2;
   s.parallel_min_items = 1;  // the parallel loops too, when the test runs with two threads
-  return Simulation(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.3, 0.1, 1.0}), std::move(store),
-                    closed_box(0.1));
+  Simulation sim(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.3, 0.1, 1.0}), std::move(store),
+                 closed_box(0.1));
+  if (!bodies.empty()) sim.attach_rigid_bodies(std::move(bodies));
+  return sim;
 }
 
-void expect_no_allocation_after_warm_up(int threads) {
-  Simulation sim = make_gas(threads);
+void expect_no_allocation_after_warm_up(int threads, bool clumps = false) {
+  Simulation sim = make_gas(threads, clumps);
   sim.run_steps(5000);  // the arrays grow to the run's size
   const std::uint64_t rebuilds_before = sim.neighbor_rebuilds();
   const long news_before = operator_new_calls.load();
@@ -96,6 +115,10 @@ void expect_no_allocation_after_warm_up(int threads) {
 TEST(NoAllocation, StepsWithRebuildsAndSortsAllocateNothingOnOneThread) { expect_no_allocation_after_warm_up(1); }
 
 TEST(NoAllocation, StepsWithRebuildsAndSortsAllocateNothingOnTwoThreads) { expect_no_allocation_after_warm_up(2); }
+
+TEST(NoAllocation, StepsOfClumpsAllocateNothingOnOneThread) { expect_no_allocation_after_warm_up(1, true); }
+
+TEST(NoAllocation, StepsOfClumpsAllocateNothingOnTwoThreads) { expect_no_allocation_after_warm_up(2, true); }
 
 }  // namespace
 }  // namespace scree
