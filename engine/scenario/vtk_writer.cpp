@@ -8,7 +8,10 @@ namespace scree {
 
 namespace {
 
-void write_points_vtu(const std::filesystem::path& path, const ParticleStore& p, std::size_t begin, std::size_t end) {
+// body_of: per moving particle its clump (Simulation::body_of_particle), written as "clump" (-1:
+// none) to colour or group a clump's spheres in ParaView; empty: no such field.
+void write_points_vtu(const std::filesystem::path& path, const ParticleStore& p, std::size_t begin, std::size_t end,
+                      std::span<const std::uint32_t> body_of = {}) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path.string());
   out.precision(9);
@@ -42,6 +45,10 @@ void write_points_vtu(const std::filesystem::path& path, const ParticleStore& p,
   scalar("speed_m_s", "Float64", [&](std::size_t i) { return p.velocity_m_s()[i].norm(); });
   scalar("species", "Int32", [&](std::size_t i) { return static_cast<int>(p.species()[i]); });
   scalar("id", "UInt64", [&](std::size_t i) { return p.id()[i]; });
+  if (!body_of.empty())
+    scalar("clump", "Int64", [&](std::size_t i) {
+      return body_of[i] == Simulation::kNoBody ? std::int64_t{-1} : static_cast<std::int64_t>(body_of[i]);
+    });
   vector("velocity_m_s", p.velocity_m_s());
   vector("angular_velocity_rad_s", p.angular_velocity_rad_s());
   out << "</PointData>\n</Piece></UnstructuredGrid>\n</VTKFile>\n";
@@ -92,7 +99,8 @@ void VtkSeriesWriter::write_static(const Simulation& sim) {
 void VtkSeriesWriter::write_frame(const Simulation& sim, double time_s, std::size_t frame) {
   char name[64];
   std::snprintf(name, sizeof name, "grains_%06zu.vtu", frame);
-  write_points_vtu(dir_ / name, sim.particles(), 0, sim.particles().moving_count());
+  write_points_vtu(dir_ / name, sim.particles(), 0, sim.particles().moving_count(),
+                   sim.rigid_bodies().empty() ? std::span<const std::uint32_t>{} : sim.body_of_particle());
   frames_.emplace_back(time_s, name);
   std::ofstream pvd(dir_ / "grains.pvd");
   pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";

@@ -69,6 +69,32 @@ TEST_F(ScreeSimCli, RunWritesResultAndExitsZero) {
   EXPECT_TRUE(fs::exists(vtk / "grains_000000.vtu"));
 }
 
+// Clumps: their member spheres in the VTK frames with the clump each belongs to; a settled-state
+// file (spheres only) is refused for them before the run starts.
+TEST_F(ScreeSimCli, AClumpRunWritesItsSpheresWithTheirClumpAndRefusesSettledStates) {
+  nlohmann::json spec = nlohmann::json::parse(kTinyJob);
+  spec["species"][0]["shape"] = {{"clump", "rod"}};
+  const fs::path job = write("job.json", spec.dump());
+  const fs::path out = dir_ / "result.json", vtk = dir_ / "vtk";
+  const Outcome o = run("run " + job.string() + " --out " + out.string() + " --threads 1 --vtk " + vtk.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  std::ifstream frame(vtk / "grains_000000.vtu");
+  std::stringstream text;
+  text << frame.rdbuf();
+  const std::string vtu = text.str();
+  const std::size_t at = vtu.find("Name=\"clump\"");
+  ASSERT_NE(at, std::string::npos);
+  std::ifstream in(out);
+  const nlohmann::json r = nlohmann::json::parse(in);
+  // Three spheres per rod: the frame holds three points per grain of the result.
+  const std::size_t points = std::stoul(vtu.substr(vtu.find("NumberOfPoints=\"") + 16));
+  EXPECT_EQ(points, 3 * r["stats"]["particles_moving"].get<std::size_t>());
+  const Outcome refused =
+      run("run " + job.string() + " --out " + out.string() + " --state-out " + (dir_ / "state.json").string());
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("spheres only"), std::string::npos) << refused.output;
+}
+
 // A mesh wall from an STL file next to the spec (millimetres, scaled): read into the spec, echoed
 // inline in the result, drawn in walls.vtu; a missing or broken file is an error at its pointer.
 TEST_F(ScreeSimCli, AMeshFileNextToTheSpecIsReadIntoIt) {
