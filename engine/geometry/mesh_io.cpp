@@ -592,7 +592,7 @@ std::string read_file_bytes(const std::string& path) {
 
 }  // namespace
 
-TriangleMesh read_mesh_file(const std::string& path, double scale, std::size_t* dropped_degenerate) {
+MeshFile read_mesh_file_with_crs(const std::string& path, double scale, std::size_t* dropped_degenerate) {
   const std::string ext = lower_extension(path);
   if (ext != ".stl" && ext != ".obj" && ext != ".asc" && ext != ".tif" && ext != ".tiff") {
     const std::string what = ext.empty() ? "no extension" : "'" + ext + "'";
@@ -601,12 +601,20 @@ TriangleMesh read_mesh_file(const std::string& path, double scale, std::size_t* 
   }
   const std::string bytes = read_file_bytes(path);
   try {
-    if (ext == ".asc") return parse_esri_ascii_terrain(bytes, scale);
-    if (ext == ".tif" || ext == ".tiff") return parse_geotiff_terrain(bytes, scale).mesh;
-    return ext == ".stl" ? parse_stl(bytes, scale, dropped_degenerate) : parse_obj(bytes, scale, dropped_degenerate);
+    if (ext == ".asc") return {parse_esri_ascii_terrain(bytes, scale), std::nullopt};
+    if (ext == ".tif" || ext == ".tiff") {
+      GeoTiffTerrain terrain = parse_geotiff_terrain(bytes, scale);
+      return {std::move(terrain.mesh), terrain.epsg};
+    }
+    return {ext == ".stl" ? parse_stl(bytes, scale, dropped_degenerate) : parse_obj(bytes, scale, dropped_degenerate),
+            std::nullopt};
   } catch (const MeshReadError& e) {
     throw MeshReadError(path + ": " + e.what());
   }
+}
+
+TriangleMesh read_mesh_file(const std::string& path, double scale, std::size_t* dropped_degenerate) {
+  return read_mesh_file_with_crs(path, scale, dropped_degenerate).mesh;
 }
 
 }  // namespace scree

@@ -16,6 +16,7 @@
 //
 // No global state: every function is safe to call from several threads at once.
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -46,9 +47,18 @@ TriangleMesh parse_stl(std::string_view bytes, double scale = 1.0, std::size_t* 
 TriangleMesh parse_obj(std::string_view text, double scale = 1.0, std::size_t* dropped_degenerate = nullptr);
 
 // By extension, case-insensitive: .stl -> parse_stl, .obj -> parse_obj, .asc -> an ESRI ASCII
-// heightmap as terrain (parse_esri_ascii_terrain, raster_terrain.hpp); otherwise
-// MeshReadError("path: unsupported mesh format ..."). Every message is prefixed by "path: ".
+// heightmap as terrain (parse_esri_ascii_terrain, raster_terrain.hpp), .tif/.tiff -> a GeoTIFF
+// heightmap (parse_geotiff_terrain); otherwise MeshReadError("path: unsupported mesh format ...").
+// Every message is prefixed by "path: ".
 TriangleMesh read_mesh_file(const std::string& path, double scale = 1.0, std::size_t* dropped_degenerate = nullptr);
+
+// The same, with the EPSG code of the projected CRS that a GeoTIFF names (none for the others).
+struct MeshFile {
+  TriangleMesh mesh;
+  std::optional<int> epsg;
+};
+MeshFile read_mesh_file_with_crs(const std::string& path, double scale = 1.0,
+                                 std::size_t* dropped_degenerate = nullptr);
 
 // The final step of every reader, for a "triangle soup" (`soup.triangles` index `soup.vertices_m`;
 // an index out of range is a MeshReadError).

@@ -245,23 +245,9 @@ FieldErrors inline_mesh_sources(nlohmann::json& doc, const std::optional<std::fi
     std::filesystem::path path(m["file"].get<std::string>());
     if (path.is_relative()) path = *spec_folder / path;
     try {
-      std::string ext = path.extension().string();
-      for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (ext == ".tif" || ext == ".tiff") {
-        std::ifstream in(path, std::ios::binary);
-        std::ostringstream bytes;
-        if (in) bytes << in.rdbuf();
-        if (!in) throw MeshReadError(path.string() + ": cannot read the file");
-        try {
-          const SourceMesh source = parse_source("tif", bytes.str(), p.scale);
-          crs_seen.add(source.epsg, p, at + "/file", errors);
-          put_inline(m, source.mesh, p, path.stem().string());
-        } catch (const MeshReadError& e) {
-          throw MeshReadError(path.string() + ": " + e.what());
-        }
-      } else {
-        put_inline(m, read_mesh_file(path.string(), p.scale), p, path.stem().string());
-      }
+      const MeshFile file = read_mesh_file_with_crs(path.string(), p.scale);
+      crs_seen.add(file.epsg, p, at + "/file", errors);
+      put_inline(m, file.mesh, p, path.stem().string());
     } catch (const MeshReadError& e) {
       errors.push_back({at + "/file", e.what()});
     }
