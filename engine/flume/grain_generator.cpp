@@ -25,7 +25,9 @@ void draw_until(double target_kg, double lo_m, double hi_m, double density_kg_m3
   double total_kg = 0.0;
   while (total_kg < target_kg) {
     const double d = rng.uniform(lo_m, hi_m);
-    const double m = density_kg_m3 * volume_factor * d * d * d;
+    // A sphere's mass exactly as before shapes existed (the same grains for the same seed).
+    const double m = volume_factor == kSphereVolumeFactor ? sphere_mass_kg(d, density_kg_m3)
+                                                          : density_kg_m3 * volume_factor * d * d * d;
     if (total_kg + m - target_kg > target_kg - total_kg) break;  // dropping it is closer
     out.push_back({d, species});
     total_kg += m;
@@ -92,7 +94,7 @@ std::vector<GeneratedGrain> generate_grains(const std::vector<SpeciesSpec>& spec
   for (std::size_t k = 0; k < species.size(); ++k) {
     const SpeciesSpec& s = species[k];
     const auto label = static_cast<std::uint16_t>(k);
-    const double factor = k < volume_factors.size() ? volume_factors[k] : std::numbers::pi / 6.0;
+    const double factor = k < volume_factors.size() ? volume_factors[k] : kSphereVolumeFactor;
     if (s.distribution == "uniform") {
       draw_until(s.mass_kg, s.diameter_min_m, s.diameter_max_m, s.density_kg_m3, factor, label, rng, out);
     } else {

@@ -3,6 +3,7 @@
 // reached (paper §2.2: "spherical particles with uniform size distribution"; read as uniform by
 // number in diameter, which gives the paper's ~11 600 grains for 60 kg of 10-20 mm, GUIDE.md).
 #include <cstdint>
+#include <numbers>
 #include <span>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct GeneratedGrain {
   double diameter_m = 0.0;
   std::uint16_t species = 0;  // index of the species in the spec's list
 };
+
+// A sphere's volume over its diameter cubed, pi / 6.
+inline constexpr double kSphereVolumeFactor = std::numbers::pi / 6.0;
 
 // Mass of a solid sphere (kg).
 double sphere_mass_kg(double diameter_m, double density_kg_m3);

@@ -16,7 +16,7 @@ Quaternion random_orientation(Rng& rng) {
 GrainShapes::GrainShapes(const std::vector<SpeciesSpec>& species) {
   FieldErrors errors;
   for (std::size_t k = 0; k < species.size(); ++k) {
-    volume_factors_.push_back(std::numbers::pi / 6.0);
+    volume_factors_.push_back(kSphereVolumeFactor);
     clumps_.emplace_back();
     const std::optional<GrainShapeSpec>& spec = species[k].shape;
     if (!spec) continue;

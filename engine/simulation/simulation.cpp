@@ -123,8 +123,6 @@ void Simulation::run_until(double t_s) {
   while (time_s_ < t_s - 1e-12 * dt_s_) step();
 }
 
-namespace {
-
 // The arrays of the drift as plain pointers.
 struct DriftArrays {
   Vec3* x;                        // positions (m)
@@ -138,6 +136,8 @@ struct DriftArrays {
   Vec3* eval_w;                   // angular velocities the next forces see (rad/s)
   const Vec3* position_at_build;  // positions at the last list build (m)
 };
+
+namespace {
 
 DriftArrays drift_arrays(ParticleStore& p, std::vector<Vec3>& eval_v, std::vector<Vec3>& eval_w,
                          const std::vector<Vec3>& position_at_build) {
@@ -171,10 +171,6 @@ bool drift_range(DriftArrays a, std::size_t begin, std::size_t end, double dt, b
 }  // namespace
 
 void Simulation::step() {
-  if (!bodies_.empty()) {
-    step_with_bodies();
-    return;
-  }
   const double dt = dt_s_;
   const double half = 0.5 * dt;
   const bool synchronized = settings_.integrator == Integrator::synchronized_verlet;
@@ -186,6 +182,10 @@ void Simulation::step() {
   // The walls first: the drift reads no wall, so they may move (and go) before it as well as
   // after, and the step needs the rebuild decision before its forces.
   const bool walls_rebuild = advance_clock_and_walls(dt);
+  if (!bodies_.empty()) {
+    step_with_bodies(arrays, synchronized, limit2, walls_rebuild);
+    return;
+  }
   // One parallel region per step: the drift, a barrier, the forces. When a grain has moved far
   // enough (or a wall has), the region ends after the drift, the lists are rebuilt, and the
   // forces run in a region of their own. Every thread reads the flag after the barrier (which
@@ -208,29 +208,16 @@ void Simulation::step() {
   }
 }
 
-void Simulation::step_with_bodies() {
-  // The same scheme as step() for every particle, in separate regions: the particles' drift (a
-  // member's inverse mass and inertia are zero: its velocity stays, and the drift's position is
-  // replaced by the body's placement below), the bodies' kick, drift and rotation with their
-  // members placed, the forces with the particles' closing half kick, the bodies' gather and
-  // closing half kick.
-  const double dt = dt_s_;
-  const double half = 0.5 * dt;
-  const bool synchronized = settings_.integrator == Integrator::synchronized_verlet;
-  const double limit2 = 0.25 * skin_m_ * skin_m_;
-  const DriftArrays arrays =
-      drift_arrays(particles_, eval_velocity_m_s_, eval_angular_velocity_rad_s_, position_at_build_m_);
-  const bool walls_rebuild = advance_clock_and_walls(dt);
-  const bool team = step_uses_team();
+void Simulation::step_with_bodies(const DriftArrays& arrays, bool synchronized, double limit2_m2, bool walls_rebuild) {
+  // The same scheme as step() for every particle, in separate regions: the particles' drift (the
+  // members' is left to their bodies), the bodies' kick, drift and rotation with their members
+  // placed, the forces with the particles' closing half kick, the bodies' gather and closing kick.
+  const double dt = dt_s_, half = 0.5 * dt_s_, limit2 = limit2_m2;
   std::atomic<bool> moved_far{false};
-  parallel_region(team, [&](std::size_t thread, std::size_t threads) {
-    const std::size_t begin = thread_first_particle(thread, threads);
-    const std::size_t end = thread_first_particle(thread + 1, threads);
+  parallel_region(step_uses_team(), [&](std::size_t thread, std::size_t threads) {
     bool any = false;
-    for (std::size_t i = begin; i < end; ++i) {
-      if (body_of_particle_[i] != kNoBody) continue;
-      any = drift_range(arrays, i, i + 1, dt, synchronized, limit2) || any;
-    }
+    for (std::size_t i = thread_first_particle(thread, threads); i < thread_first_particle(thread + 1, threads); ++i)
+      if (body_of_particle_[i] == kNoBody) any = drift_range(arrays, i, i + 1, dt, synchronized, limit2) || any;
     if (any) moved_far.store(true, std::memory_order_relaxed);
   });
   const bool members_far = kick_and_drift_bodies(dt, synchronized, limit2);

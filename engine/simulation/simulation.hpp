@@ -35,6 +35,8 @@ namespace scree {
 
 enum class Integrator { synchronized_verlet, standard_verlet };
 
+struct DriftArrays;  // the particle arrays the step's drift reads and writes (simulation.cpp)
+
 struct SimulationSettings {
   Vec3 gravity_m_s2 = Vec3(0.0, 0.0, -9.81);
   double time_step_s = 0.0;        // 0: automatic, rayleigh_fraction x smallest Rayleigh time
@@ -186,7 +188,8 @@ class Simulation {
   // The steps of a simulation with rigid bodies (simulation_bodies.cpp): the particles' drift,
   // the bodies' kick, drift and rotation with their members placed, the forces, the bodies'
   // gather and closing kick.
-  void step_with_bodies();
+  // The rest of step() once the clock and walls have advanced (arrays: the drift's, simulation.cpp).
+  void step_with_bodies(const DriftArrays& arrays, bool synchronized, double limit2_m2, bool walls_rebuild);
   // Body half kick, drift and free rotation, then the members' positions and velocities (and the
   // velocities the next forces see); true when a member has moved more than half the skin.
   bool kick_and_drift_bodies(double dt_s, bool synchronized, double limit2_m2);
