@@ -11,6 +11,7 @@ add_library(scree_core
   command_args.cpp
   version.cpp
   clump_library.cpp
+  clump_geometry.cpp
 )
 set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS SCREE_VERSION="${PROJECT_VERSION}")
 target_include_directories(scree_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <numbers>
 
+#include "core/clump_geometry.hpp"
 #include "integrate/rayleigh_time.hpp"
 
 namespace scree {
@@ -53,6 +55,23 @@ struct GrainCount {
   std::string min_rayleigh_pointer;
 };
 
+// A species' grains per sieve size d: spheres, or its clump's (core/clump_geometry.hpp). The
+// library's are computed once.
+ClumpSizeFactors size_factors(const SpeciesSpec& s) {
+  if (!s.shape) return {};
+  if (!s.shape->clump.empty()) {
+    static const std::map<std::string, ClumpSizeFactors> library = [] {
+      std::map<std::string, ClumpSizeFactors> m;
+      for (const std::string& name : clump_library_names()) m[name] = clump_size_factors(*clump_library_spheres(name));
+      return m;
+    }();
+    const auto it = library.find(s.shape->clump);
+    return it == library.end() ? ClumpSizeFactors{} : it->second;
+  }
+  if (!validate_clump_spheres(s.shape->spheres, "").empty()) return {};
+  return clump_size_factors(s.shape->spheres);
+}
+
 GrainCount count_grains(const JobSpec& spec) {
   GrainCount g;
   double most = -1.0;
@@ -61,10 +80,11 @@ GrainCount count_grains(const JobSpec& spec) {
     const std::string at = "/species/" + std::to_string(i);
     const MaterialSpec& m = s.material ? *s.material : spec.material;
     const Material material{"", m.youngs_modulus_pa, m.poisson_ratio};
+    const ClumpSizeFactors shape = size_factors(s);
     for (const SizeRange& r : size_ranges(s, at)) {
       const double d3 = mean_cubed_diameter_m3(r.diameter_min_m, r.diameter_max_m);
-      const double grain_kg = s.density_kg_m3 * std::numbers::pi / 6.0 * d3;
-      const double n = grain_kg > 0.0 ? r.mass_kg / grain_kg : 0.0;
+      const double grain_kg = s.density_kg_m3 * shape.volume_per_cubed_sieve * d3;
+      const double n = grain_kg > 0.0 ? r.mass_kg / grain_kg * static_cast<double>(shape.spheres) : 0.0;
       g.grains += n;
       if (n > most) {
         most = n;
@@ -72,7 +92,8 @@ GrainCount count_grains(const JobSpec& spec) {
         const double mass_decades = std::log10(std::max(s.mass_kg, 1e-30) / kTypicalSpeciesMassKg);
         g.side = size_decades > mass_decades ? Side{size_decades, r.pointer} : Side{mass_decades, at + "/mass_kg"};
       }
-      const double t = rayleigh_time_s(r.diameter_min_m / 2.0, s.density_kg_m3, material);
+      // The smallest sphere sets the step: a clump's smallest member.
+      const double t = rayleigh_time_s(r.diameter_min_m * shape.smallest_radius_per_sieve, s.density_kg_m3, material);
       if (n > 0.0 && t < g.min_rayleigh_s) {
         g.min_rayleigh_s = t;
         g.min_rayleigh_pointer = r.pointer;

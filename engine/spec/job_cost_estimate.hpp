@@ -36,7 +36,9 @@ struct JobCostModel {
 };
 
 struct JobCostEstimate {
-  double moving_grains = 0.0;  // expected count (a double: a bad spec may ask for 1e11)
+  // Expected count of moving spheres, what memory and time follow: grains, each clump (species
+  // shape) counted with its member spheres (a double: a bad spec may ask for 1e11).
+  double moving_grains = 0.0;
   double fixed_spheres = 0.0;  // base spheres
   double time_step_s = 0.0;
   double steps = 0.0;           // settling and flow, to the end time

@@ -10,6 +10,7 @@
 
 #include "flume/flume_builder.hpp"
 #include "flume/grain_generator.hpp"
+#include "flume/grain_shapes.hpp"
 #include "integrate/stable_timestep.hpp"
 #include "spec/job_cost_estimate.hpp"
 #include "spec/job_spec_json.hpp"
@@ -59,6 +60,24 @@ TEST(JobCostEstimate, GrainCountsAgreeWithTheGenerator) {
   const double drawn = static_cast<double>(generate_grains(spec.species, rng).size());
   const double estimated = estimate_job_cost(spec).moving_grains;
   EXPECT_NEAR(estimated / drawn, 1.0, 0.03) << estimated << " vs " << drawn;
+}
+
+TEST(JobCostEstimate, ClumpsCountTheirSpheresAndTheSmallestMemberSetsTheStep) {
+  // The engine's own count: the scenario builds 4 spheres per angular clump, the grains drawn with
+  // the clump's volume (flume/grain_shapes.hpp); the step from the smallest member.
+  JobSpec spec = quick_spec();
+  spec.species[0].mass_kg = 20.0;
+  spec.species[1].mass_kg = 10.0;
+  for (SpeciesSpec& s : spec.species) s.shape = GrainShapeSpec{"angular", {}};
+  const GrainShapes shapes(spec.species);
+  Rng rng(7);
+  const double spheres =
+      4.0 * static_cast<double>(generate_grains(spec.species, rng, nullptr, shapes.volume_factors()).size());
+  const JobCostEstimate e = estimate_job_cost(spec);
+  EXPECT_NEAR(e.moving_grains / spheres, 1.0, 0.03) << e.moving_grains << " vs " << spheres;
+  // An angular clump's members have radius 0.30 of its sieve size (docs/job-spec.md).
+  const JobCostEstimate plain = estimate_job_cost(quick_spec());
+  EXPECT_NEAR(e.time_step_s / plain.time_step_s, 0.3024 / 0.5, 0.002);
 }
 
 TEST(JobCostEstimate, SieveClassesCountPerClass) {
