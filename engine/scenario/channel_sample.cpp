@@ -24,7 +24,7 @@ void ChannelSample::update(const Simulation& sim, const FlumeProfile& profile,
       const ChannelPoint c = profile.to_channel(x[i]);
       x_m_[i] = c.x_m;
       height_m_[i] = c.height_m;
-      speed_m_s_[i] = v[i].norm();
+      speed_m_s_[i] = grains_.speed_m_s[i];
       velocity_x_m_s_[i] = v[i].dot(profile.downstream_direction(c.segment));
     }
     max_speed_m_s_ = std::max(max_speed_m_s_, speed_m_s_[i]);

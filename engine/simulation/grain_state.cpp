@@ -1,5 +1,7 @@
 #include "simulation/grain_state.hpp"
 
+#include <algorithm>
+
 namespace scree {
 
 void gather_grain_state(const Simulation& sim, GrainState& out, bool with_contacts) {
@@ -12,6 +14,7 @@ void gather_grain_state(const Simulation& sim, GrainState& out, bool with_contac
   out.velocity_m_s.clear();
   out.mass_kg.clear();
   out.radius_m.clear();
+  out.speed_m_s.clear();
   out.species.clear();
   out.particle.clear();
   std::vector<std::uint8_t>& flags = out.particle_contact_scratch;
@@ -23,6 +26,7 @@ void gather_grain_state(const Simulation& sim, GrainState& out, bool with_contac
     out.velocity_m_s.push_back(p.velocity_m_s()[i]);
     out.mass_kg.push_back(p.mass_kg()[i]);
     out.radius_m.push_back(p.radius_m()[i]);
+    out.speed_m_s.push_back(p.velocity_m_s()[i].norm());
     out.species.push_back(p.species()[i]);
     out.particle.push_back(static_cast<std::uint32_t>(i));
     if (with_contacts) out.in_contact.push_back(flags[i]);
@@ -33,6 +37,10 @@ void gather_grain_state(const Simulation& sim, GrainState& out, bool with_contac
     out.velocity_m_s.push_back(bodies.velocity_m_s[b]);
     out.mass_kg.push_back(bodies.mass_kg[b]);
     out.radius_m.push_back(bodies.grain_radius_m[b]);
+    double fastest_m_s = 0.0;
+    for (std::uint32_t k = bodies.member_start[b]; k < bodies.member_start[b + 1]; ++k)
+      fastest_m_s = std::max(fastest_m_s, p.velocity_m_s()[bodies.member_index[k]].norm());
+    out.speed_m_s.push_back(fastest_m_s);
     out.species.push_back(p.species()[first]);
     out.particle.push_back(first);
     if (with_contacts) {

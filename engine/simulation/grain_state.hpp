@@ -13,6 +13,9 @@ namespace scree {
 struct GrainState {
   std::vector<Vec3> position_m, velocity_m_s;
   std::vector<double> mass_kg, radius_m;
+  // How fast the grain moves, for the at-rest test (m/s): |v| of a particle, and for a clump the
+  // fastest of its members' centres (a clump rocking about a still centre of mass still moves).
+  std::vector<double> speed_m_s;
   std::vector<std::uint16_t> species;
   std::vector<std::uint8_t> in_contact;  // filled only when asked for
   // A moving particle of each grain: the particle itself, or the body's first member (flag it
