@@ -196,6 +196,8 @@ class Simulation {
   // The bodies' forces and torques from their members' (gather_forces must have run); with
   // half_kick_dt_s > 0 also their closing half kick, and their members' velocities after it.
   void gather_body_forces(double half_kick_dt_s);
+  // index_of_id_: the store index of each moving particle's id (kNoBody where none).
+  void index_moving_ids();
   // The members' store indices and body_of_particle_, after the store has been reordered.
   void index_body_members();
   // Removes the bodies of the flagged members and flags all their members (flags: per moving particle).

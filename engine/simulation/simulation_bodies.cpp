@@ -35,12 +35,9 @@ FieldErrors validate_body(const RigidBodyInit& b, const std::string& ptr) {
 
 void Simulation::attach_rigid_bodies(std::vector<RigidBodyInit> inits) {
   const std::size_t nm = particles_.moving_count();
-  const auto ids = particles_.id();
   // Where each moving particle's id is, and which body claims it.
-  ParticleId max_id = 0;
-  for (std::size_t i = 0; i < nm; ++i) max_id = std::max(max_id, ids[i]);
-  std::vector<std::uint32_t> index_by_id(nm ? max_id + 1 : 0, kNoBody);
-  for (std::size_t i = 0; i < nm; ++i) index_by_id[ids[i]] = static_cast<std::uint32_t>(i);
+  index_moving_ids();
+  const std::vector<std::uint32_t>& index_by_id = index_of_id_;
   std::vector<std::uint32_t> claimed(nm, kNoBody);
   for (std::size_t i = 0; i < nm; ++i)
     if (!body_of_particle_.empty() && body_of_particle_[i] != kNoBody) claimed[i] = body_of_particle_[i];
@@ -106,14 +103,18 @@ std::size_t Simulation::grain_count() const {
   return particles_.moving_count() - bodies_.member_id.size() + bodies_.size();
 }
 
-void Simulation::index_body_members() {
+void Simulation::index_moving_ids() {
   const std::size_t nm = particles_.moving_count();
   const auto ids = particles_.id();
   ParticleId max_id = 0;
   for (std::size_t i = 0; i < nm; ++i) max_id = std::max(max_id, ids[i]);
   index_of_id_.assign(nm ? max_id + 1 : 0, kNoBody);
   for (std::size_t i = 0; i < nm; ++i) index_of_id_[ids[i]] = static_cast<std::uint32_t>(i);
-  body_of_particle_.assign(nm, kNoBody);
+}
+
+void Simulation::index_body_members() {
+  index_moving_ids();
+  body_of_particle_.assign(particles_.moving_count(), kNoBody);
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     for (std::uint32_t k = bodies_.member_start[b]; k < bodies_.member_start[b + 1]; ++k) {
       const ParticleId id = bodies_.member_id[k];
