@@ -16,20 +16,22 @@ std::vector<std::uint64_t> seed_list(std::uint64_t first, std::size_t count) {
   return s;
 }
 
+// The case's curves; its quantile levels are set once the baseline has run (censor_levels).
 LayoutCase layout_case(const std::string& label, const MeasuredExperiment& e, const JobSpec& base) {
-  LayoutCase lc{label, {"all"}, ""};
+  LayoutCase lc{label, {"all"}, "", 0, {}};
   double coarse_d = -1.0;
   // One species: its curve is the all-mass curve; counted twice, every gap would weigh double.
-  if (base.species.size() < 2) return lc;
-  for (const SpeciesSpec& s : base.species) {
-    if (!e.deposit.cumulative_percent.contains(s.name)) continue;
-    lc.curves.push_back(s.name);
-    if (s.diameter_max_m > coarse_d) {
-      coarse_d = s.diameter_max_m;
-      lc.coarse_species = s.name;
+  if (base.species.size() >= 2) {
+    for (const SpeciesSpec& s : base.species) {
+      if (!e.deposit.cumulative_percent.contains(s.name)) continue;
+      lc.curves.push_back(s.name);
+      if (s.diameter_max_m > coarse_d) {
+        coarse_d = s.diameter_max_m;
+        lc.coarse_species = s.name;
+      }
     }
+    if (lc.curves.size() < 3) lc.coarse_species.clear();  // the front-tail feature needs two species
   }
-  if (lc.curves.size() < 3) lc.coarse_species.clear();  // the front-tail feature needs two species
   return lc;
 }
 
@@ -52,9 +54,10 @@ std::vector<JobSpec> normalised_bases(const std::vector<CalibrationCase>& cases)
 Eigen::VectorXd default_sigma(const ObservableLayout& l, const DefaultNoise& d) {
   Eigen::VectorXd s(static_cast<Eigen::Index>(l.size()));
   for (std::size_t i = 0; i < l.size(); ++i)
-    s[static_cast<Eigen::Index>(i)] = l.kinds[i] == ObservableKind::runout       ? d.runout_m
-                                      : l.kinds[i] == ObservableKind::front_tail ? d.tail_percent
-                                                                                 : d.quantile_m;
+    s[static_cast<Eigen::Index>(i)] = l.kinds[i] == ObservableKind::runout          ? d.runout_m
+                                      : l.kinds[i] == ObservableKind::front_tail    ? d.tail_percent
+                                      : l.kinds[i] == ObservableKind::share_on_grid ? d.share_percent
+                                                                                    : d.quantile_m;
   return s;
 }
 
@@ -98,15 +101,20 @@ CalibrationRun::CalibrationRun(const std::vector<CalibrationCase>& cases, const 
   std::vector<LayoutCase> layout_cases;
   for (std::size_t k = 0; k < cases.size(); ++k)
     layout_cases.push_back(layout_case(labels_.empty() ? "" : labels_[k], cases[k].experiment, case_bases_[k]));
-  rep_.layout = make_layout(experiment_.deposit.x_m, std::move(layout_cases));
   for (std::size_t k = 0; k < labels_.size(); ++k)
     rep_.cases.push_back({labels_[k], cases[k].experiment.name, to_json(cases[k].base), nullptr});
   rep_.seeds = seed_list(options.first_seed, std::max<std::size_t>(options.seeds, 2));
   rep_.validation_seeds = seed_list(options.validation_seed, rep_.seeds.size());
-  n_ = static_cast<Eigen::Index>(rep_.layout.size());
 
   stage("baseline");
   baseline_runs_ = simulate(with_seeds(base_, rep_.seeds));
+  // The quantile levels the measurement and every baseline run reach within the grid; the others
+  // are observed as the curve's share on the grid (observables_vector.hpp).
+  std::vector<const DepositCurves*> ends = {&experiment_.deposit};
+  for (const DepositCurves& r : baseline_runs_) ends.push_back(&r);
+  for (LayoutCase& lc : layout_cases) censor_levels(lc, experiment_.deposit.x_m, ends, case_prefix(lc.label));
+  rep_.layout = make_layout(experiment_.deposit.x_m, std::move(layout_cases));
+  n_ = static_cast<Eigen::Index>(rep_.layout.size());
   y_base_ = observe_all(rep_.layout, baseline_runs_);
   rep_.measured = observe(rep_.layout, experiment_.deposit);
   measure_noise(cases);
@@ -121,7 +129,9 @@ void CalibrationRun::measure_noise(const std::vector<CalibrationCase>& cases) {
   bool all_repeated = true;
   for (std::size_t k = 0; k < rep_.layout.cases.size(); ++k) {
     const LayoutCase& lc = rep_.layout.cases[k];
-    const ObservableLayout own = make_layout(rep_.layout.grid_x_m, {{"", lc.curves, lc.coarse_species}});
+    LayoutCase unlabelled = lc;
+    unlabelled.label.clear();
+    const ObservableLayout own = make_layout(rep_.layout.grid_x_m, std::vector<LayoutCase>{unlabelled});
     y_repeats_.push_back(observe_repeats(own, cases[k].experiment));
     const Eigen::MatrixXd& y = y_repeats_.back();
     if (y.rows() >= 2) {

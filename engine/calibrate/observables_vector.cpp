@@ -1,18 +1,48 @@
 #include "calibrate/observables_vector.hpp"
 
-#include <optional>
-
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 namespace scree::calibrate {
 
 std::string case_prefix(const std::string& label) { return label.empty() ? std::string() : label + "/"; }
 
+namespace {
+
+// How many of the layout's `all_levels` quantile levels curve `ci` of `lc` observes.
+std::size_t observed_levels(const LayoutCase& lc, std::size_t ci, std::size_t all_levels) {
+  return lc.levels.empty() ? all_levels : std::min(lc.levels[ci], all_levels);
+}
+
+}  // namespace
+
+void censor_levels(LayoutCase& lc, const std::vector<double>& grid_x_m,
+                   const std::vector<const DepositCurves*>& deposits, const std::string& prefix,
+                   const std::vector<double>& probabilities, std::size_t margin_bins) {
+  lc.levels.assign(lc.curves.size(), probabilities.size());
+  if (grid_x_m.size() < 2) return;
+  const std::size_t last_kept = grid_x_m.size() - 1 - std::min(margin_bins, grid_x_m.size() - 1);
+  for (const DepositCurves* deposit_ptr : deposits) {
+    const DepositCurves& deposit = *deposit_ptr;
+    for (std::size_t ci = 0; ci < lc.curves.size(); ++ci) {
+      const auto it = deposit.cumulative_percent.find(prefix + lc.curves[ci]);
+      std::size_t kept = 0;
+      if (it != deposit.cumulative_percent.end() && deposit.x_m.size() >= 2) {
+        const std::vector<double> curve = resample(deposit.x_m, it->second, grid_x_m);
+        while (kept < probabilities.size() && curve[last_kept] >= 100.0 * probabilities[kept]) ++kept;
+      }
+      lc.levels[ci] = std::min(lc.levels[ci], kept);
+    }
+  }
+}
+
 ObservableLayout make_layout(std::vector<double> grid_x_m, std::vector<std::string> curves, std::string coarse_species,
                              std::vector<double> probabilities) {
-  return make_layout(std::move(grid_x_m), std::vector<LayoutCase>{{"", std::move(curves), std::move(coarse_species)}},
+  return make_layout(std::move(grid_x_m),
+                     std::vector<LayoutCase>{{"", std::move(curves), std::move(coarse_species), 0, {}}},
                      std::move(probabilities));
 }
 
@@ -30,13 +60,18 @@ ObservableLayout make_layout(std::vector<double> grid_x_m, std::vector<LayoutCas
   for (LayoutCase& lc : l.cases) {
     const std::size_t first = l.names.size();
     const std::string prefix = case_prefix(lc.label);
-    for (const std::string& c : lc.curves) {
+    if (!lc.levels.empty() && lc.levels.size() != lc.curves.size())
+      throw std::invalid_argument("make_layout: a case's levels must have one entry per curve");
+    for (std::size_t ci = 0; ci < lc.curves.size(); ++ci) {
+      const std::string& c = lc.curves[ci];
       l.curves.push_back(prefix + c);
-      for (double p : l.probabilities) {
+      const std::size_t kept = observed_levels(lc, ci, l.probabilities.size());
+      for (std::size_t k = 0; k < kept; ++k) {
         char name[64];
-        std::snprintf(name, sizeof name, "x%02d_", static_cast<int>(std::lround(100 * p)));
+        std::snprintf(name, sizeof name, "x%02d_", static_cast<int>(std::lround(100 * l.probabilities[k])));
         add(prefix + name + c + "_m", "m", ObservableKind::quantile);
       }
+      if (kept < l.probabilities.size()) add(prefix + c + "_on_grid_percent", "%", ObservableKind::share_on_grid);
     }
     add(prefix + "runout_m", "m", ObservableKind::runout);
     if (!lc.coarse_species.empty())
@@ -103,9 +138,12 @@ Eigen::VectorXd observe(const ObservableLayout& layout, const DepositCurves& dep
   };
   for (const LayoutCase& lc : layout.cases) {
     const std::string prefix = case_prefix(lc.label);
-    for (const std::string& c : lc.curves) {
-      const std::optional<std::vector<double>> curve = on_grid(prefix + c);
-      for (double p : layout.probabilities) y[i++] = curve ? curve_quantile_m(layout.grid_x_m, *curve, p) : beyond_m;
+    for (std::size_t ci = 0; ci < lc.curves.size(); ++ci) {
+      const std::optional<std::vector<double>> curve = on_grid(prefix + lc.curves[ci]);
+      const std::size_t kept = observed_levels(lc, ci, layout.probabilities.size());
+      for (std::size_t k = 0; k < kept; ++k)
+        y[i++] = curve ? curve_quantile_m(layout.grid_x_m, *curve, layout.probabilities[k]) : beyond_m;
+      if (kept < layout.probabilities.size()) y[i++] = curve ? curve->back() : 0.0;
     }
     if (lc.label.empty()) {
       y[i++] = deposit.runout_m.value_or(beyond_m);

@@ -2,6 +2,11 @@
 // The observables the workflow fits (issue 6, method step 1): per curve ("all" and each species)
 // the deposit quantiles x(p) of the cumulative mass curve on the measuring grid, the runout, and
 // a front-tail feature (share of the coarsest species' mass beyond the 95 % point of all mass).
+// A quantile level that the measured curve reaches only near the grid's end, or not at all (mass
+// that left the channel or lies beyond the last bin), is censored: x(p) is then the grid's end in
+// the measurement and in most runs, a value without spread that a default sigma of 1-2 cm turns
+// into the fit's strongest observable. Such levels are left out, and the curve's share on the grid
+// (its cumulative percent at the last edge, never censored) is observed instead (censor_levels).
 // Simulation-only series (energy, coordination, segregation) are never fitted.
 #include <string>
 #include <vector>
@@ -19,9 +24,12 @@ struct LayoutCase {
   std::vector<std::string> curves;  // curve names without the label, "all" first
   std::string coarse_species;       // empty: no front-tail feature (one species)
   std::size_t observables = 0;      // how many (set by make_layout)
+  // Per curve (parallel to `curves`; empty: none censored): the number of the layout's quantile
+  // levels observed, the lowest first; a curve with fewer than all observes its share on the grid.
+  std::vector<std::size_t> levels = {};
 };
 
-enum class ObservableKind { quantile, runout, front_tail };
+enum class ObservableKind { quantile, runout, front_tail, share_on_grid };
 
 struct ObservableLayout {
   std::vector<double> grid_x_m;       // the measuring grid: right edges of the bins (m)
@@ -37,6 +45,17 @@ struct ObservableLayout {
   // for one experiment.
   std::vector<Eigen::Index> noise_blocks() const;
 };
+
+// Fills lc.levels: a curve keeps the levels p that every one of `deposits` reaches (100 p %) at
+// or before the grid edge `margin_bins` bins before the last one. The workflow passes the measured
+// deposit and the baseline's runs, the two ends of every fit: a level censored in the baseline's
+// runs has no seed spread there, and its default sigma would make a measured value below the
+// grid's end a gap of many sigma. `prefix` is the case's curve-name prefix in the deposits (a
+// joint fit's merged deposits name their curves "label/curve"; case_prefix).
+void censor_levels(LayoutCase& lc, const std::vector<double>& grid_x_m,
+                   const std::vector<const DepositCurves*>& deposits, const std::string& prefix = "",
+                   const std::vector<double>& probabilities = {0.05, 0.25, 0.5, 0.75, 0.95},
+                   std::size_t margin_bins = 2);
 
 // The label's prefix of a case's curve and observable names: "" or "label/".
 std::string case_prefix(const std::string& label);
@@ -62,7 +81,8 @@ double curve_quantile_m(const std::vector<double>& grid_x_m, const std::vector<d
 // The observable vector of one deposit (simulated or measured) in the layout. Censored values: a
 // curve the deposit lacks (no mass left on the channel) gives its quantiles at the grid's last
 // edge, as does a quantile its curve does not reach there (mass that left the channel); a missing
-// runout is the last edge; a missing coarse curve puts all its mass beyond x95 (100 %). A case
+// runout is the last edge; a missing coarse curve puts all its mass beyond x95 (100 %), and a
+// missing curve's share on the grid is 0 %. A case
 // with a label reads its curves "label/name" and its runout from deposit.case_runout_m.
 Eigen::VectorXd observe(const ObservableLayout& layout, const DepositCurves& deposit);
 

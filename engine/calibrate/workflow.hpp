@@ -28,9 +28,10 @@ namespace scree::calibrate {
 // Measurement noise assumed when the experiment has fewer than two repeats (flagged in the
 // report): standard deviations of one measured value.
 struct DefaultNoise {
-  double quantile_m = 0.02;   // a deposit quantile (m): about a tenth of the 0.2 m weighing bins
-  double runout_m = 0.05;     // the measured runout (m)
-  double tail_percent = 1.0;  // the front-tail share (%)
+  double quantile_m = 0.02;    // a deposit quantile (m): about a tenth of the 0.2 m weighing bins
+  double runout_m = 0.05;      // the measured runout (m)
+  double tail_percent = 1.0;   // the front-tail share (%)
+  double share_percent = 1.0;  // a curve's share on the measuring grid (%), observed where its top levels are censored
 };
 
 struct WorkflowOptions {

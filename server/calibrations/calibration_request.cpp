@@ -144,14 +144,15 @@ void default_noise_at(const json& body, calibrate::DefaultNoise& noise, FieldErr
   const auto it = body.find("default_noise");
   if (it == body.end()) return;
   if (!it->is_object()) {
-    errors.push_back({"/default_noise", "must be an object {quantile_m, runout_m, tail_percent}"});
+    errors.push_back({"/default_noise", "must be an object {quantile_m, runout_m, tail_percent, share_percent}"});
     return;
   }
   for (const auto& [key, value] : it->items()) {
-    double* target = key == "quantile_m"     ? &noise.quantile_m
-                     : key == "runout_m"     ? &noise.runout_m
-                     : key == "tail_percent" ? &noise.tail_percent
-                                             : nullptr;
+    double* target = key == "quantile_m"      ? &noise.quantile_m
+                     : key == "runout_m"      ? &noise.runout_m
+                     : key == "tail_percent"  ? &noise.tail_percent
+                     : key == "share_percent" ? &noise.share_percent
+                                              : nullptr;
     if (!target)
       errors.push_back({child_pointer("/default_noise", key), "unknown member"});
     else if (!value.is_number() || !(value.get<double>() > 0.0) || !std::isfinite(value.get<double>()))
@@ -261,7 +262,8 @@ json normalised_request(const std::string& name, std::int64_t experiment_id, con
           {"default_noise",
            {{"quantile_m", o.default_noise.quantile_m},
             {"runout_m", o.default_noise.runout_m},
-            {"tail_percent", o.default_noise.tail_percent}}},
+            {"tail_percent", o.default_noise.tail_percent},
+            {"share_percent", o.default_noise.share_percent}}},
           {"holdouts", holdouts},
           {"joint", joint}};
 }

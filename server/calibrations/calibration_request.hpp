@@ -3,7 +3,7 @@
 // experiment_id (a stored experiment), base (a job spec), optional name, candidates (ids of the
 // candidate library; default all), seeds (2..32, default 6), first_seed, validation_seed,
 // probe_multiples, design_levels, existing_levels, default_noise {quantile_m, runout_m,
-// tail_percent}, holdouts [{experiment_id, base}] (held-out mixtures, predicted, never fitted) and
+// tail_percent, share_percent}, holdouts [{experiment_id, base}] (held-out mixtures, predicted, never fitted) and
 // joint [{experiment_id, base}] (further experiments of one joint fit, every candidate shared).
 // Errors carry JSON pointers into the body (/base/... for the engine validator's own pointers).
 #include <cstdint>

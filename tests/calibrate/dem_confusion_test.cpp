@@ -27,6 +27,7 @@
 #include <sstream>
 
 #include "calibrate/dem_simulator.hpp"
+#include "calibrate/report_json.hpp"
 #include "calibrate/workflow.hpp"
 #include "dem_trial_setup.hpp"
 #include "spec/job_spec_json.hpp"
@@ -75,6 +76,13 @@ Outcome run_trial(const JobSpec& base, const Row& row, std::uint64_t index) {
       std::cout << "  candidate " << c.id << (c.existing ? " (existing)" : "") << ": chi2 " << c.chi2 << " drop "
                 << c.chi2_drop << " bic " << c.bic << " value " << c.fitted_value << " admissible " << c.admissible
                 << " fits " << c.fits << "\n";
+  if (std::getenv("SCREE_DEM_DEBUG")) {  // the observables: measured, baseline, calibrated, sigma
+    const nlohmann::json o = to_json(r)["observables"];
+    for (std::size_t i = 0; i < o["names"].size(); ++i)
+      std::cout << "  observable " << o["names"][i].get<std::string>() << ": measured " << o["measured"][i].dump()
+                << " baseline " << o["baseline_mean"][i].dump() << " calibrated " << o["calibrated_mean"][i].dump()
+                << " sigma " << o["sigma"][i].dump() << "\n";
+  }
   Outcome o;
   o.kind = to_string(r.kind);
   o.reason = r.reason;

@@ -3,6 +3,8 @@
 // starts with rolling resistance off, must name it and shrink the W1 gap by at least half.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdlib>
 #include <iostream>
 
 #include "calibrate/dem_simulator.hpp"
@@ -19,14 +21,19 @@ TEST(DemEndToEnd, HiddenRollingResistanceIsNamedWithinItsIntervalAndTheW1GapHalv
   const Simulator dem = dem_simulator();
   JobSpec truth = normalised_for_candidates(base);
   truth.contact.flow_flow.rolling_friction = 0.3;
-  truth.run.seed = 777;
+  // SCREE_DEM_TRUTH_SEED: another realisation of the measurement (the numbers in the comments below).
+  const char* seed_env = std::getenv("SCREE_DEM_TRUTH_SEED");
+  const std::uint64_t truth_seed = seed_env ? std::strtoull(seed_env, nullptr, 10) : 777;
+  truth.run.seed = truth_seed;
   const testing::MeasurementNoise weighing = testing::dem_trial_weighing();
   const DepositCurves truth_curves = dem(truth);
   std::cout << "truth: " << truth_curves.cumulative_percent.at("all").back()
             << " % of the released mass at x = " << truth_curves.x_m.back() << " m\n";
-  const MeasuredExperiment measured = testing::weigh(truth_curves, weighing, 777, "reduced flume, hidden rolling");
+  const MeasuredExperiment measured =
+      testing::weigh(truth_curves, weighing, truth_seed, "reduced flume, hidden rolling");
 
-  const WorkflowOptions options = testing::dem_trial_options();
+  WorkflowOptions options = testing::dem_trial_options();
+  options.seeds = 8;  // on the DEM eight or more are advised (docs/calibration.md)
   const CalibrationReport r = run_calibration(measured, base, dem, options);
   const nlohmann::json j = to_json(r);
   SCOPED_TRACE(j["verdict"].dump() + " gap " + j["gap_test"].dump() + " before " + j["gap_before"]["w1_m"].dump() +
@@ -50,15 +57,17 @@ TEST(DemEndToEnd, HiddenRollingResistanceIsNamedWithinItsIntervalAndTheW1GapHalv
   ASSERT_EQ(r.effects, std::vector<std::string>{"rolling_resistance"});
   ASSERT_FALSE(r.calibrated.empty());
   EXPECT_EQ(r.calibrated.front().id, "rolling_resistance");
-  // The fitted value, not its interval: one trial is one draw of the DEM's chaos. With the pair
-  // list's partners in index order (commit 3046d55: the same physics, sums in another order) the
-  // truth's seeds 777-780 gave rolling_resistance 0.200 [0.063, 0.252], `unexplained` (0.066 -
-  // 0.118), 0.456 [0.406, 0.499] and 0.432 [0.375, 0.478]: the fitted value scatters over
-  // +-0.15 around 0.3 while the 95 % interval is 0.1-0.19 wide, so the interval under-covers on
-  // this trial (docs/calibration.md, "Intervals on the DEM end-to-end trial"). Before, seeds 777
-  // and 778 held 0.3 and 779 ended `calibration_drift`.
+  // The truth within the 95 % interval. The trial's measurement holds 95 % of its mass only in the
+  // grid's last bins and the baseline's runs not at all: x95 is censored and the layout observes
+  // the share on the grid instead (observables_vector.hpp). With x95 observed at the grid's end
+  // and a 1 cm default sigma, seeds 777-780 gave 0.200 [0.063, 0.252], `unexplained`, 0.456
+  // [0.406, 0.499] and 0.432 [0.375, 0.478]; with the share and 8 seeds they give 0.230 [0.10,
+  // 0.40], 0.266 [0.12, 0.48], 0.288 [0.16, 0.48] and 0.330 [0.16, 0.48], and 20 trials of the
+  // confusion matrix's rolling row (5 seeds) named it in 17, every interval holding 0.3
+  // (docs/calibration.md, "Censored levels").
   ASSERT_TRUE(r.calibrated.front().interval_lo && r.calibrated.front().interval_hi);
-  EXPECT_NEAR(r.calibrated.front().value, 0.3, 0.2);
+  EXPECT_LE(*r.calibrated.front().interval_lo, 0.3);
+  EXPECT_GE(*r.calibrated.front().interval_hi, 0.3);
   EXPECT_LE(*r.calibrated.front().interval_lo, r.calibrated.front().value);
   EXPECT_GE(*r.calibrated.front().interval_hi, r.calibrated.front().value);
   EXPECT_TRUE(r.gap_shrank);

@@ -43,6 +43,42 @@ TEST(Observables, RunsThatLostTheirGrainsAreCensoredNotErrors) {
   EXPECT_DOUBLE_EQ(y[static_cast<Eigen::Index>(layout.size()) - 2], 0.9);  // the runout as measured
 }
 
+// A measured curve that reaches 95 % only in the last bins (grains rolled off the channel's end)
+// has its x95 censored: the layout drops that level and observes the curve's share on the grid
+// instead, which runs that lost more or fewer grains than the measurement give without a bound.
+TEST(Observables, LevelsTheMeasurementReachesOnlyAtTheGridsEndAreReplacedByTheShareOnTheGrid) {
+  const std::vector<double> grid = {0.2, 0.4, 0.6, 0.8, 1.0};
+  // 96 % of the released mass on the grid, 95 % reached in the last bin: x95 censored.
+  DepositCurves measured{grid, {{"all", {30, 60, 80, 90, 96}}}, 0.7, {}};
+  LayoutCase lc{"", {"all"}, "", 0, {}};
+  censor_levels(lc, grid, {&measured});
+  ASSERT_EQ(lc.levels, std::vector<std::size_t>{4});  // x05, x25, x50, x75 (75 % by 0.6 m)
+  const ObservableLayout layout = make_layout(grid, std::vector<LayoutCase>{lc});
+  ASSERT_EQ(layout.names, (std::vector<std::string>{"x05_all_m", "x25_all_m", "x50_all_m", "x75_all_m",
+                                                    "all_on_grid_percent", "runout_m"}));
+  EXPECT_EQ(layout.kinds[4], ObservableKind::share_on_grid);
+  EXPECT_EQ(layout.units[4], "%");
+  const Eigen::VectorXd y = observe(layout, measured);
+  EXPECT_NEAR(y[2], 0.2 + 0.2 * 20.0 / 30.0, 1e-12);  // x50 within the second bin
+  EXPECT_DOUBLE_EQ(y[4], 96.0);
+  // A run that lost more grains: its share is lower, not pinned at the grid's end as its x95 was.
+  const DepositCurves lossy{grid, {{"all", {30, 60, 80, 88, 91}}}, 0.7, {}};
+  EXPECT_DOUBLE_EQ(observe(layout, lossy)[4], 91.0);
+  // A curve the run lacks has nothing on the grid.
+  EXPECT_DOUBLE_EQ(observe(layout, DepositCurves{})[4], 0.0);
+
+  // A measurement that holds all its mass well within the grid keeps every level, and no share.
+  DepositCurves inside{grid, {{"all", {50, 100, 100, 100, 100}}}, 0.3, {}};
+  LayoutCase all_levels{"", {"all"}, "", 0, {}};
+  censor_levels(all_levels, grid, {&inside});
+  // ... unless a baseline run reaches 95 % only in the last bin: then the level is censored there.
+  LayoutCase with_run{"", {"all"}, "", 0, {}};
+  censor_levels(with_run, grid, {&inside, &measured});
+  EXPECT_EQ(with_run.levels, std::vector<std::size_t>{4});
+  EXPECT_EQ(all_levels.levels, std::vector<std::size_t>{5});
+  EXPECT_EQ(make_layout(grid, std::vector<LayoutCase>{all_levels}).size(), 6u);
+}
+
 TEST(Chi2Quantile, MatchesTables) {
   // Abramowitz & Stegun table 26.8.
   EXPECT_NEAR(chi2_quantile(1, 0.95), 3.841, 0.001);  // Wilson-Hilferty gave 3.747
