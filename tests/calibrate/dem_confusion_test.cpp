@@ -14,7 +14,8 @@
 //             stand-in, is the right name; unexplained is honest; any other name is wrong
 // SCREE_DEM_TRIALS=N trials per row (skipped when unset); SCREE_DEM_FIRST=K the first trial index
 // (default 0), so that two processes can share a row; SCREE_DEM_SEEDS=K the workflow's seeds per
-// design point (default 5, dem_trial_setup.hpp). Prints one line per trial and the table
+// design point (default 5, dem_trial_setup.hpp); SCREE_DEM_DEBUG=1 also prints each trial's candidate
+// scores and observables. Prints one line per trial and the table
 // with exact 95 % intervals (Clopper-Pearson); docs/calibration.md has the numbers and command.
 #include <gtest/gtest.h>
 
