@@ -55,7 +55,7 @@ struct ObservableLayout {
 void censor_levels(LayoutCase& lc, const std::vector<double>& grid_x_m,
                    const std::vector<const DepositCurves*>& deposits, const std::string& prefix = "",
                    const std::vector<double>& probabilities = {0.05, 0.25, 0.5, 0.75, 0.95},
-                   std::size_t margin_bins = 2);
+                   std::size_t margin_bins = 1);
 
 // The label's prefix of a case's curve and observable names: "" or "label/".
 std::string case_prefix(const std::string& label);
