@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <cstdio>
 #include <cstring>
 
 #include <filesystem>
@@ -137,23 +136,16 @@ TEST(DistributedSimulation, RemovedGrainsLeaveEveryRankAsInOneProcess) {
   // Grains near the cuts and far from them (the keys of the first run are the store indices).
   const std::vector<std::uint64_t> keys{3, 40, 41, 250, 251, 252, 480, 503};
   many.remove_moving_keys(keys);
-  many.run_steps(std::getenv("AFTER") ? std::stoul(std::getenv("AFTER")) : 3000);
+  many.run_steps(3000);
   const SimulationSnapshot gathered = many.gather();
   if (world.rank() != 0) return;
   one.run_steps(4000);
   std::vector<std::uint8_t> flags(one.particles().moving_count(), 0);
   for (const std::uint64_t k : keys) flags[k] = 1;
   ASSERT_EQ(one.remove_moving(flags), keys.size());
-  one.run_steps(std::getenv("AFTER") ? std::stoul(std::getenv("AFTER")) : 3000);
+  one.run_steps(3000);
   const SimulationSnapshot expected = one.snapshot();
   ASSERT_EQ(gathered.particles.id, expected.particles.id);
-  if (std::getenv("DEBUGX")) {
-    for (std::size_t i = 0; i < gathered.particles.moving_count; ++i)
-      if (gathered.particles.force_n[i] != expected.particles.force_n[i])
-        std::printf("force differs: index %zu id %llu x %.4f\n", i, (unsigned long long)gathered.particles.id[i],
-                    gathered.particles.position_m[i].x());
-    std::printf("pairs %zu vs %zu\n", gathered.pair_contacts.size(), expected.pair_contacts.size());
-  }
   EXPECT_TRUE(same_bits(gathered.particles.position_m, expected.particles.position_m));
   EXPECT_TRUE(same_bits(gathered.particles.force_n, expected.particles.force_n));
   expect_same_contacts(gathered.pair_contacts, expected.pair_contacts, "pair contact");
