@@ -10,12 +10,15 @@
 //  - velocity Verlet as LIGGGHTS's nve/sphere: forces with the half-step velocity.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "../engine/test_scene.hpp"
 #include "contact/normal_hertz.hpp"
+#include "contact/restitution_damping.hpp"
 #include "contact/rolling_resistance.hpp"
 #include "contact/tangential_history.hpp"
+#include "integrate/rayleigh_time.hpp"
 
 namespace scree {
 namespace {
@@ -202,6 +205,63 @@ TEST(Integrator, VelocityVerletEvaluatesForcesWithTheHalfStepVelocity) {
     const Vec3 other_eval = integrator == Integrator::standard_verlet ? Vec3(v0 + dt * a0) : v_half;
     EXPECT_GT(std::abs((v_half + 0.5 * dt * accel(other_eval)).z() - expected.z()), 1e-6);
   }
+}
+
+TEST(Integrator, SynchronisedDashpotsAreStableForHalfTheStepOfTheStandardScheme) {
+  // docs/physics.md, "How far the step can go": for m x'' = -k x - gamma x' with strong damping
+  // the synchronised scheme (dashpots see v* = v + a dt) is stable only for gamma dt / m < 1, the
+  // standard one (dashpots see v(t + dt/2)) for gamma dt / m < 2. A sphere resting on a floor
+  // under gravity, overdamped (e = 0.01: eta = 8.78), linearised about its static overlap d0:
+  // k = S_n = 2 E* sqrt(R d0), gamma = eta sqrt(m S_n). Started 1 % deeper than d0, it must settle
+  // at d0 for c = gamma dt / m = 0.7 with both schemes and for c = 1.4 with the standard one. With
+  // the synchronised scheme at c = 1.4 the linear mode grows (its eigenvalue is below -1) until
+  // the no-pull clamp holds it: the sphere then jumps by about 1 % of d0 every step, about a
+  // wrong overlap, while its full-step velocity reads almost zero.
+  const double r = 0.005, rho = 2650, youngs = 1e9, poisson = 0.25, e = 0.01, gravity = 57.0;
+  const double m = rho * 4.0 / 3.0 * kPi * r * r * r;
+  const double e_star = youngs / (2.0 * (1.0 - poisson * poisson));  // sphere on a like rigid wall
+  // Hertz: m g = 4/3 E* sqrt(R) d0^1.5.
+  const double d0 = std::pow(3.0 * m * gravity / (4.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+  const double stiffness = 2.0 * e_star * std::sqrt(r * d0);
+  const double eta = hertz_damping_factor(e, DampingModel::exact_no_pull);
+  const double gamma_per_kg = eta * std::sqrt(m * stiffness) / m;
+  const double rayleigh = rayleigh_time_s(r, rho, Material{"rock", youngs, poisson});
+  struct End {
+    double overlap_error = 0.0;  // |d - d0| / d0 at the end
+    double largest_jump = 0.0;   // the largest |z(k+1) - z(k)| / d0 over the last steps
+  };
+  auto settle = [&](Integrator integrator, double c) {
+    SimulationSettings s;
+    s.gravity_m_s2 = Vec3(0, 0, -gravity);
+    s.integrator = integrator;
+    s.time_step_s = c / gamma_per_kg;
+    EXPECT_LE(s.time_step_s, kMaxRayleighFraction * rayleigh);
+    ParticleStore store;
+    store.add(test::sphere(Vec3(0, 0, r - 1.01 * d0), r, rho));
+    Simulation sim(s, {Material{"rock", youngs, poisson}}, test::uniform_interactions(1, {0.0, 0.0, e}),
+                   std::move(store), {test::floor_wall()});
+    sim.run_steps(20000);  // 0.2-0.4 s: hundreds of decay times of the slow overdamped mode
+    End end;
+    double z = sim.particles().position_m()[0].z();
+    for (int k = 0; k < 100; ++k) {
+      sim.step();
+      const double next = sim.particles().position_m()[0].z();
+      end.largest_jump = std::max(end.largest_jump, std::abs(next - z) / d0);
+      z = next;
+    }
+    end.overlap_error = std::abs((r - z) - d0) / d0;
+    return end;
+  };
+  for (const auto& [integrator, c] : {std::pair{Integrator::standard_verlet, 0.7},
+                                      {Integrator::synchronized_verlet, 0.7},
+                                      {Integrator::standard_verlet, 1.4}}) {
+    const End end = settle(integrator, c);
+    EXPECT_LT(end.overlap_error, 1e-6) << static_cast<int>(integrator) << " c " << c;
+    EXPECT_LT(end.largest_jump, 1e-9) << static_cast<int>(integrator) << " c " << c;
+  }
+  const End chatter = settle(Integrator::synchronized_verlet, 1.4);
+  EXPECT_GT(chatter.overlap_error, 0.1);
+  EXPECT_GT(chatter.largest_jump, 1e-3);
 }
 
 }  // namespace
