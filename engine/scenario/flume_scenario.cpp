@@ -37,7 +37,9 @@ HistoryFrame history_frame_from(const std::string& name) {
 }
 
 Integrator integrator_from(const std::string& name) {
-  return name == "velocity_verlet" ? Integrator::standard_verlet : Integrator::synchronized_verlet;
+  if (name == "velocity_verlet") return Integrator::standard_verlet;
+  if (name == "synchronized_implicit_damping") return Integrator::synchronized_implicit_damping;
+  return Integrator::synchronized_verlet;
 }
 
 InteractionParameters interaction_parameters(const InteractionSpec& s) {
@@ -184,6 +186,7 @@ ScenarioModel scenario_model(const JobSpec& spec, std::size_t parallel_min_items
   }
 
   m.settings.time_step_s = spec.run.time_step_s;
+  m.settings.rayleigh_fraction = spec.run.rayleigh_fraction;
   m.settings.rolling_model = rolling_model_from(spec.contact.rolling_model);
   m.settings.damping_model = damping_model_from(spec.contact.damping);
   m.settings.tangential_coulomb = coulomb_test_from(spec.contact.tangential_coulomb);

@@ -32,10 +32,12 @@ struct PairLoopArrays {
   std::uint8_t* touching = nullptr;
   std::uint8_t* partner_touching = nullptr;
   ContactHistory* history = nullptr;
-  Vec3* owner_force = nullptr;     // N
-  Vec3* owner_torque = nullptr;    // N m
-  Vec3* partner_force = nullptr;   // N
-  Vec3* partner_torque = nullptr;  // N m
+  Vec3* owner_force = nullptr;              // N
+  Vec3* owner_torque = nullptr;             // N m
+  Vec3* partner_force = nullptr;            // N
+  Vec3* partner_torque = nullptr;           // N m
+  DashpotShare* owner_dashpot = nullptr;    // with the implicit predictor only, else null
+  DashpotShare* partner_dashpot = nullptr;  // per partner slot, likewise
   const PairTable* table = nullptr;
 };
 
@@ -128,6 +130,19 @@ inline void scatter_block_results(const PairLoopArrays& a, const std::uint32_t* 
   }
 }
 
+// The implicit predictor's shares (simulation.hpp): gamma_n, and gamma_t = gamma_n sqrt(S_t/S_n)
+// times each side's squared lever arm; the owner's added to its sum, the partner's in its slot.
+inline void scatter_block_dashpots(const PairLoopArrays& a, const std::uint32_t* pair_of, const PairBlock& block) {
+  for (std::size_t s = 0; s < block.count; ++s) {
+    const std::uint32_t k = pair_of[s], i = a.owner[k], j = a.partner[k];
+    const double gamma_n = block.normal_damping_n_s_m[s];
+    const double gamma_t = gamma_n * block.tangential_damping_ratio[s];
+    a.owner_dashpot[i].translation_n_s_m += gamma_n;
+    a.owner_dashpot[i].rotation_n_m_s += gamma_t * (block.arm_i_m[s] * block.arm_i_m[s]);
+    if (j < a.moving) a.partner_dashpot[a.partner_slot[k]] = {gamma_n, gamma_t * (block.arm_j_m[s] * block.arm_j_m[s])};
+  }
+}
+
 }  // namespace
 
 // Particle pairs: the listed pairs are filtered (branch-free) into blocks of touching contacts,
@@ -155,6 +170,10 @@ void Simulation::pair_forces(double history_dt, std::size_t first_owner, std::si
   a.partner_force = partner_force_n_.data();
   a.partner_torque = partner_torque_n_m_.data();
   a.table = &pairs_table_;
+  if (damping_rates_needed_) {
+    a.owner_dashpot = owner_dashpot_sum_.data();
+    a.partner_dashpot = partner_dashpot_.data();
+  }
   const std::uint32_t* owner_start = pairs_.owner_start.data();
   const Vec3 g = settings_.gravity_m_s2;
   const AirDrag& drag = settings_.air_drag;
@@ -173,6 +192,7 @@ void Simulation::pair_forces(double history_dt, std::size_t first_owner, std::si
     if (drag_on) force += drag.force_n(a.r[i], a.ve[i]);
     a.owner_force[i] = force;
     a.owner_torque[i] = Vec3::Zero();
+    if (a.owner_dashpot) a.owner_dashpot[i] = DashpotShare{};
   }
   const std::size_t end = owner_start[end_owner];
   std::size_t next = owner_start[first_owner];
@@ -183,6 +203,7 @@ void Simulation::pair_forces(double history_dt, std::size_t first_owner, std::si
     gather_block_inputs(a, pair_of, block);
     pair_block_forces(block, options);
     scatter_block_results(a, pair_of, block);
+    if (a.owner_dashpot) scatter_block_dashpots(a, pair_of, block);
   }
 }
 
@@ -215,6 +236,7 @@ void Simulation::wall_forces(double history_dt, std::size_t first_particle, std:
     const std::uint32_t w = wall_contact_wall_[k];
     wall_force_n_[k].setZero();
     wall_torque_n_m_[k].setZero();
+    if (damping_rates_needed_) wall_dashpot_[k] = DashpotShare{};
     if (!wall_counts_[k]) {
       if (wall_touching_[k]) {
         wall_touching_[k] = 0;
@@ -247,6 +269,8 @@ void Simulation::wall_forces(double history_dt, std::size_t first_particle, std:
       force_normal_n -= sjkr_cohesion_force_n(c.cohesion_energy_density_j_m3, plane_intersection_area_m2(dist, r[i]));
     wall_force_n_[k] = force_normal_n * n + ft;
     wall_torque_n_m_[k] = -arm * n.cross(ft) + roll;
+    if (damping_rates_needed_)
+      wall_dashpot_[k] = {normal.damping_n_s_m, normal.damping_n_s_m * c.tangential_damping_ratio * (arm * arm)};
   };
   for (std::size_t i = first_particle; i < end_particle; ++i) {
     const std::uint32_t first = wall_contact_start_[i], end = wall_contact_start_[i + 1];
@@ -282,6 +306,7 @@ void Simulation::gather_forces(double half_kick_dt_s, std::size_t first_particle
   const std::uint8_t* partner_touching = partner_touching_.data();
   const Vec3* partner_force = partner_force_n_.data();
   const Vec3* partner_torque = partner_torque_n_m_.data();
+  const bool rates = damping_rates_needed_;
   for (std::size_t i = first_particle; i < end_particle; ++i) {
     // Gravity, drag and the owner's shares, summed by pair_forces.
     Vec3 force = owner_force[i];
@@ -300,6 +325,7 @@ void Simulation::gather_forces(double half_kick_dt_s, std::size_t first_particle
     }
     f[i] = force;
     t[i] = torque;
+    if (rates) store_damping_rates(i);
     // The closing half kick of the step, v(t+dt) = v(t+dt/2) + a(t+dt) dt/2, fused here to save
     // a parallel loop and its barrier.
     if (kick) {
@@ -307,6 +333,22 @@ void Simulation::gather_forces(double half_kick_dt_s, std::size_t first_particle
       w[i] += (half_kick_dt_s * inv_i[i]) * torque;
     }
   }
+}
+
+void Simulation::store_damping_rates(std::size_t i) {
+  // The sums in the forces' order (owner's pairs, partner slots, wall contacts): thread-independent.
+  DashpotShare sum = owner_dashpot_sum_[i];
+  for (std::uint32_t q = pairs_.partner_start[i]; q < pairs_.partner_start[i + 1]; ++q) {
+    const double on = partner_touching_[q];
+    sum.translation_n_s_m += on * partner_dashpot_[q].translation_n_s_m;
+    sum.rotation_n_m_s += on * partner_dashpot_[q].rotation_n_m_s;
+  }
+  for (std::uint32_t k = wall_contact_start_[i]; k < wall_contact_start_[i + 1]; ++k) {
+    sum.translation_n_s_m += wall_dashpot_[k].translation_n_s_m;
+    sum.rotation_n_m_s += wall_dashpot_[k].rotation_n_m_s;
+  }
+  damping_rate_per_s_[i] = sum.translation_n_s_m * particles_.inverse_mass_per_kg()[i];
+  spin_damping_rate_per_s_[i] = sum.rotation_n_m_s * particles_.inverse_inertia_per_kg_m2()[i];
 }
 
 bool Simulation::step_uses_team() const {

@@ -42,6 +42,7 @@ Simulation::Simulation(SimulationSettings settings, PairTable table, ParticleSto
       wall_moved_m_(walls_.size(), 0.0),
       wall_moved_since_index_m_(walls_.size(), 0.0) {
   validate_inputs();
+  damping_rates_needed_ = settings_.integrator == Integrator::synchronized_implicit_damping;
   for (const Wall& w : walls_) surface_walls_ = surface_walls_ || w.surface_id != Wall::kNoSurface;
   update_next_removal_time();
 }
@@ -101,6 +102,8 @@ void Simulation::refresh(bool histories_collected) {
   const std::size_t nm = particles_.moving_count();
   eval_velocity_m_s_.assign(n, Vec3::Zero());
   eval_angular_velocity_rad_s_.assign(n, Vec3::Zero());
+  damping_rate_per_s_.assign(n, 0.0);
+  spin_damping_rate_per_s_.assign(n, 0.0);
   const auto v = particles_.velocity_m_s();
   const auto w = particles_.angular_velocity_rad_s();
   for (std::size_t i = 0; i < nm; ++i) {
@@ -115,6 +118,18 @@ void Simulation::refresh(bool histories_collected) {
   if (!bodies_.empty()) gather_body_forces(0.0);
 }
 
+void Simulation::set_integrator(Integrator integrator) {
+  settings_.integrator = integrator;
+  if (integrator != Integrator::synchronized_implicit_damping || damping_rates_needed_) return;
+  damping_rates_needed_ = true;
+  const std::size_t n = particles_.size();
+  damping_rate_per_s_.assign(n, 0.0);
+  spin_damping_rate_per_s_.assign(n, 0.0);
+  owner_dashpot_sum_.assign(particles_.moving_count(), DashpotShare{});
+  assign_with_headroom(partner_dashpot_, pairs_.partner_pairs.size(), DashpotShare{});
+  assign_with_headroom(wall_dashpot_, wall_contact_particle_.size(), DashpotShare{});
+}
+
 void Simulation::run_steps(std::size_t steps) {
   for (std::size_t s = 0; s < steps; ++s) step();
 }
@@ -125,26 +140,37 @@ void Simulation::run_until(double t_s) {
 
 // The arrays of the drift as plain pointers.
 struct DriftArrays {
-  Vec3* x;                        // positions (m)
-  Vec3* v;                        // velocities (m/s)
-  Vec3* w;                        // angular velocities (rad/s)
-  const Vec3* f;                  // forces (N)
-  const Vec3* t;                  // torques (N m)
-  const double* inv_m;            // 1/kg
-  const double* inv_i;            // 1/(kg m^2)
-  Vec3* eval_v;                   // velocities the next forces see (m/s)
-  Vec3* eval_w;                   // angular velocities the next forces see (rad/s)
-  const Vec3* position_at_build;  // positions at the last list build (m)
+  Vec3* x;                          // positions (m)
+  Vec3* v;                          // velocities (m/s)
+  Vec3* w;                          // angular velocities (rad/s)
+  const Vec3* f;                    // forces (N)
+  const Vec3* t;                    // torques (N m)
+  const double* inv_m;              // 1/kg
+  const double* inv_i;              // 1/(kg m^2)
+  Vec3* eval_v;                     // velocities the next forces see (m/s)
+  Vec3* eval_w;                     // angular velocities the next forces see (rad/s)
+  const Vec3* position_at_build;    // positions at the last list build (m)
+  const double* damping_rate;       // own dashpot rate, sum gamma / m (1/s): implicit predictor
+  const double* spin_damping_rate;  // own sum gamma_t arm^2 / I (1/s)
 };
 
 namespace {
 
 DriftArrays drift_arrays(ParticleStore& p, std::vector<Vec3>& eval_v, std::vector<Vec3>& eval_w,
-                         const std::vector<Vec3>& position_at_build) {
-  return {
-      p.position_m().data(), p.velocity_m_s().data(),        p.angular_velocity_rad_s().data(),    p.force_n().data(),
-      p.torque_n_m().data(), p.inverse_mass_per_kg().data(), p.inverse_inertia_per_kg_m2().data(), eval_v.data(),
-      eval_w.data(),         position_at_build.data()};
+                         const std::vector<Vec3>& position_at_build, const std::vector<double>& damping_rate,
+                         const std::vector<double>& spin_damping_rate) {
+  return {p.position_m().data(),
+          p.velocity_m_s().data(),
+          p.angular_velocity_rad_s().data(),
+          p.force_n().data(),
+          p.torque_n_m().data(),
+          p.inverse_mass_per_kg().data(),
+          p.inverse_inertia_per_kg_m2().data(),
+          eval_v.data(),
+          eval_w.data(),
+          position_at_build.data(),
+          damping_rate.data(),
+          spin_damping_rate.data()};
 }
 
 // Half kick and drift of particles [begin, end) (velocity Verlet, Allen & Tildesley 2017,
@@ -168,17 +194,43 @@ bool drift_range(DriftArrays a, std::size_t begin, std::size_t end, double dt, b
   return any;
 }
 
+// The same with the implicit-damping predictor (simulation.hpp): v* = (v(t+dt/2) + a dt/2 +
+// (dt/2) c v*_old) / (1 + (dt/2) c), c the particle's own dashpot rate of the last evaluation.
+bool drift_range_implicit_damping(DriftArrays a, std::size_t begin, std::size_t end, double dt, double limit2) {
+  const double half = 0.5 * dt;
+  bool any = false;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec3 dv = (half * a.inv_m[i]) * a.f[i];
+    const Vec3 dw = (half * a.inv_i[i]) * a.t[i];
+    a.v[i] += dv;
+    a.w[i] += dw;
+    a.x[i] += dt * a.v[i];
+    const double cv = half * a.damping_rate[i], cw = half * a.spin_damping_rate[i];
+    a.eval_v[i] = (a.v[i] + dv + cv * a.eval_v[i]) / (1.0 + cv);
+    a.eval_w[i] = (a.w[i] + dw + cw * a.eval_w[i]) / (1.0 + cw);
+    if ((a.x[i] - a.position_at_build[i]).squaredNorm() > limit2) any = true;
+  }
+  return any;
+}
+
+bool drift(const DriftArrays& a, std::size_t begin, std::size_t end, double dt, Integrator integrator, double limit2) {
+  if (integrator == Integrator::synchronized_implicit_damping)
+    return drift_range_implicit_damping(a, begin, end, dt, limit2);
+  return drift_range(a, begin, end, dt, integrator == Integrator::synchronized_verlet, limit2);
+}
+
 }  // namespace
 
 void Simulation::step() {
   const double dt = dt_s_;
   const double half = 0.5 * dt;
-  const bool synchronized = settings_.integrator == Integrator::synchronized_verlet;
+  // Rigid bodies predict with the synchronised scheme under either synchronised integrator.
+  const bool synchronized = settings_.integrator != Integrator::standard_verlet;
   // The drift also checks the Verlet-list displacement (one parallel loop, one barrier, instead
   // of a second pass over the positions).
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-  const DriftArrays arrays =
-      drift_arrays(particles_, eval_velocity_m_s_, eval_angular_velocity_rad_s_, position_at_build_m_);
+  const DriftArrays arrays = drift_arrays(particles_, eval_velocity_m_s_, eval_angular_velocity_rad_s_,
+                                          position_at_build_m_, damping_rate_per_s_, spin_damping_rate_per_s_);
   // The walls first: the drift reads no wall, so they may move (and go) before it as well as
   // after, and the step needs the rebuild decision before its forces.
   const bool walls_rebuild = advance_clock_and_walls(dt);
@@ -195,7 +247,7 @@ void Simulation::step() {
   parallel_region(team, [&](std::size_t thread, std::size_t threads) {
     const std::size_t begin = thread_first_particle(thread, threads);
     const std::size_t end = thread_first_particle(thread + 1, threads);
-    if (drift_range(arrays, begin, end, dt, synchronized, limit2)) moved_far.store(true, std::memory_order_relaxed);
+    if (drift(arrays, begin, end, dt, settings_.integrator, limit2)) moved_far.store(true, std::memory_order_relaxed);
     if (team) {
 #pragma omp barrier
     }
@@ -217,7 +269,7 @@ void Simulation::step_with_bodies(const DriftArrays& arrays, bool synchronized, 
   parallel_region(step_uses_team(), [&](std::size_t thread, std::size_t threads) {
     bool any = false;
     for (std::size_t i = thread_first_particle(thread, threads); i < thread_first_particle(thread + 1, threads); ++i)
-      if (body_of_particle_[i] == kNoBody) any = drift_range(arrays, i, i + 1, dt, synchronized, limit2) || any;
+      if (body_of_particle_[i] == kNoBody) any = drift(arrays, i, i + 1, dt, settings_.integrator, limit2) || any;
     if (any) moved_far.store(true, std::memory_order_relaxed);
   });
   const bool members_far = kick_and_drift_bodies(dt, synchronized, limit2);
@@ -251,6 +303,12 @@ void Simulation::spatial_sort() {
   for (std::vector<Vec3>* v : {&eval_velocity_m_s_, &eval_angular_velocity_rad_s_}) {
     for (std::size_t k = 0; k < nm; ++k) sort_scratch_[k] = (*v)[order[k]];
     std::copy(sort_scratch_.begin(), sort_scratch_.end(), v->begin());
+  }
+  if (damping_rates_needed_) {
+    for (std::vector<double>* v : {&damping_rate_per_s_, &spin_damping_rate_per_s_}) {
+      for (std::size_t k = 0; k < nm; ++k) sort_scratch_[k].x() = (*v)[order[k]];
+      for (std::size_t k = 0; k < nm; ++k) (*v)[k] = sort_scratch_[k].x();
+    }
   }
   particles_.permute_moving(order);
   if (!bodies_.empty()) index_body_members();
@@ -316,6 +374,10 @@ void Simulation::build_lists(std::span<const Vec3> x) {
   assign_with_headroom(partner_touching_, n_partner_slots, std::uint8_t{0});
   assign_with_headroom(partner_force_n_, n_partner_slots, Vec3(Vec3::Zero()));
   assign_with_headroom(partner_torque_n_m_, n_partner_slots, Vec3(Vec3::Zero()));
+  if (damping_rates_needed_) {
+    owner_dashpot_sum_.resize(nm);
+    assign_with_headroom(partner_dashpot_, n_partner_slots, DashpotShare{});
+  }
 
   // Wall candidates: walls within r + skin of each moving particle, in increasing wall order.
   std::fill(wall_moved_m_.begin(), wall_moved_m_.end(), 0.0);
@@ -361,6 +423,7 @@ void Simulation::build_lists(std::span<const Vec3> x) {
     reserve_headroom(*v, nw);
     v->resize(nw);
   }
+  if (damping_rates_needed_) assign_with_headroom(wall_dashpot_, nw, DashpotShare{});
   reserve_headroom(wall_feature_, nw);
   wall_feature_.resize(nw);
   assign_with_headroom(wall_counts_, nw, std::uint8_t{0});
@@ -406,6 +469,10 @@ SimulationSnapshot Simulation::snapshot() const {
   pairs.for_each([&](const ContactKey& k, const ContactHistory& h) { s.pair_contacts.push_back({k, h}); });
   walls.for_each([&](const ContactKey& k, const ContactHistory& h) { s.wall_contacts.push_back({k, h}); });
   s.bodies = bodies_;
+  s.eval_velocity_m_s = eval_velocity_m_s_;
+  s.eval_angular_velocity_rad_s = eval_angular_velocity_rad_s_;
+  s.damping_rate_per_s = damping_rate_per_s_;
+  s.spin_damping_rate_per_s = spin_damping_rate_per_s_;
   return s;
 }
 
@@ -447,6 +514,16 @@ Simulation::Simulation(SimulationSettings settings, PairTable table, SimulationS
   const std::size_t n = particles_.size();
   eval_velocity_m_s_.assign(n, Vec3::Zero());
   eval_angular_velocity_rad_s_.assign(n, Vec3::Zero());
+  damping_rate_per_s_.assign(n, 0.0);
+  spin_damping_rate_per_s_.assign(n, 0.0);
+  if (snap.eval_velocity_m_s.size() == n) {  // sizes checked together by read_snapshot
+    eval_velocity_m_s_ = std::move(snap.eval_velocity_m_s);
+    eval_angular_velocity_rad_s_ = std::move(snap.eval_angular_velocity_rad_s);
+  }
+  if (snap.damping_rate_per_s.size() == n) {
+    damping_rate_per_s_ = std::move(snap.damping_rate_per_s);
+    spin_damping_rate_per_s_ = std::move(snap.spin_damping_rate_per_s);
+  }
   index_fixed_particles({particles_.position_m(), particles_.radius_m(), particles_.moving_count(), skin_m_,
                          settings_.parallel_min_items},
                         fixed_index_);
@@ -540,6 +617,8 @@ void Simulation::replace_moving_particles(const ParticleArrays& moving, const st
   const std::size_t n = particles_.size(), nm = particles_.moving_count();
   eval_velocity_m_s_.assign(n, Vec3::Zero());
   eval_angular_velocity_rad_s_.assign(n, Vec3::Zero());
+  damping_rate_per_s_.assign(n, 0.0);
+  spin_damping_rate_per_s_.assign(n, 0.0);
   // The fixed index's cells are as large as the longest reach of a moving particle: built again
   // only when a larger grain has arrived (the fixed particles are the same).
   const auto radii = particles_.radius_m();

@@ -11,6 +11,16 @@
 // size ratios above ~3 that lag makes small grains stick unphysically (Vyas et al.). The
 // standard scheme is kept as an option so tests can show the difference, and because it is
 // what LIGGGHTS 3.8's fix nve/sphere does (job spec run.integrator = "velocity_verlet").
+//
+// The synchronised scheme's dashpots are stable only for gamma dt / m < 1, the standard one's
+// for < 2 (docs/physics.md, "How far the step can go"). The third scheme,
+// synchronized_implicit_damping, predicts v* with each grain's own dashpots taken implicitly:
+//   v*(t+dt) = (v(t+dt/2) + a(t) dt/2 + (dt/2) c v*(t)) / (1 + (dt/2) c),
+// c = sum over its contacts of gamma / m (for the spin: gamma_t arm^2 / I). a(t) holds
+// -c v*(t) (its dashpots at the last evaluation), so this is a(t) with its own dashpots moved to
+// the new v*: a backward-Euler step in the grain's own damping, a Jacobi step in the partners'.
+// Where v* changes smoothly it is the synchronised prediction to O(dt^2); for one grain against
+// fixed partners it is stable far beyond gamma dt / m = 2, for two free grains to about 2.
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -33,9 +43,16 @@
 
 namespace scree {
 
-enum class Integrator { synchronized_verlet, standard_verlet };
+enum class Integrator { synchronized_verlet, standard_verlet, synchronized_implicit_damping };
 
 struct DriftArrays;  // the particle arrays the step's drift reads and writes (simulation.cpp)
+
+// One contact's dashpots as one grain feels them: the normal coefficient gamma_n (N s/m) and the
+// tangential one times the squared lever arm, gamma_t arm^2 (N m s), for the implicit predictor.
+struct DashpotShare {
+  double translation_n_s_m = 0.0;
+  double rotation_n_m_s = 0.0;
+};
 
 struct SimulationSettings {
   Vec3 gravity_m_s2 = Vec3(0.0, 0.0, -9.81);
@@ -145,7 +162,10 @@ class Simulation {
   const SimulationSettings& settings() const { return settings_; }
   // The scheme of the steps from now on (the scenario settles a tank with one and flows with
   // another; positions, velocities and contact history carry over as they are).
-  void set_integrator(Integrator integrator) { settings_.integrator = integrator; }
+  // Switching to synchronized_implicit_damping on a simulation built with another scheme: its
+  // first step predicts with zero dashpot rates (the synchronised prediction); the rates follow
+  // from that step's forces on.
+  void set_integrator(Integrator integrator);
   const PairTable& pair_table() const { return pairs_table_; }
 
   const ParticleStore& particles() const { return particles_; }
@@ -262,7 +282,8 @@ class Simulation {
   // [thread_first_particle(t), thread_first_particle(t + 1)), balanced on the listed pairs they
   // own plus a per-particle share.
   std::size_t thread_first_particle(std::size_t thread, std::size_t threads) const;
-  bool step_uses_team() const;  // whether the per-step loops run on the team (all or none)
+  bool step_uses_team() const;                     // whether the per-step loops run on the team (all or none)
+  void store_damping_rates(std::size_t particle);  // in gather_forces, for the implicit predictor
   // Rebuild and recompute forces at the current state, no history increment (histories_collected:
   // as rebuild_neighbors).
   void refresh(bool histories_collected = false);
@@ -296,6 +317,11 @@ class Simulation {
 
   // Integrator state: velocities used by the force evaluation (all particles; zero when fixed).
   std::vector<Vec3> eval_velocity_m_s_, eval_angular_velocity_rad_s_;
+  // synchronized_implicit_damping: each moving particle's own dashpot rates from the last force
+  // evaluation, sum gamma / m and sum gamma_t arm^2 / I (1/s), written by gather_forces once the
+  // scheme has been set (from then on, so a settling phase with another scheme keeps them fresh).
+  bool damping_rates_needed_ = false;
+  std::vector<double> damping_rate_per_s_, spin_damping_rate_per_s_;
   std::vector<Vec3> position_at_build_m_;
 
   // Particle-particle contacts.
@@ -314,12 +340,15 @@ class Simulation {
   // partner_pairs): the gather reads it contiguously instead of jumping through the pair list.
   std::vector<std::uint8_t> partner_touching_;
   std::vector<Vec3> partner_force_n_, partner_torque_n_m_;
+  // With damping_rates_needed_: the owners' and the partners' dashpot shares, as the forces.
+  std::vector<DashpotShare> owner_dashpot_sum_, partner_dashpot_;
 
   // Particle-wall contacts, grouped by particle.
   std::vector<std::uint32_t> wall_contact_start_, wall_contact_particle_, wall_contact_wall_;
   std::vector<ContactHistory> wall_history_;
   std::vector<std::uint8_t> wall_touching_;
   std::vector<Vec3> wall_force_n_, wall_torque_n_m_;
+  std::vector<DashpotShare> wall_dashpot_;
   // Per wall contact, written by the first pass of wall_forces: the wall's closest point (m), its
   // feature, and whether the contact counts this evaluation (touching, and not a repeat of
   // another contact on the same surface).

@@ -116,6 +116,10 @@ void write_snapshot(ArchiveWriter& out, const SimulationSnapshot& s) {
   write_contacts(out, s.pair_contacts);
   write_contacts(out, s.wall_contacts);
   write_bodies(out, s.bodies);
+  write_vec3s(out, s.eval_velocity_m_s);
+  write_vec3s(out, s.eval_angular_velocity_rad_s);
+  out.vector(s.damping_rate_per_s);
+  out.vector(s.spin_damping_rate_per_s);
 }
 
 SimulationSnapshot read_snapshot(ArchiveReader& in) {
@@ -146,6 +150,17 @@ SimulationSnapshot read_snapshot(ArchiveReader& in) {
   s.pair_contacts = read_contacts(in);
   s.wall_contacts = read_contacts(in);
   s.bodies = read_bodies(in);
+  // The integrator state came last and later: a payload that ends here has none.
+  if (!in.at_end()) {
+    s.eval_velocity_m_s = read_vec3s(in, kMaxEntries);
+    s.eval_angular_velocity_rad_s = read_vec3s(in, kMaxEntries);
+    s.damping_rate_per_s = in.vector<double>(kMaxEntries);
+    s.spin_damping_rate_per_s = in.vector<double>(kMaxEntries);
+    const std::size_t n = s.particles.position_m.size();
+    for (const std::size_t size : {s.eval_velocity_m_s.size(), s.eval_angular_velocity_rad_s.size(),
+                                   s.damping_rate_per_s.size(), s.spin_damping_rate_per_s.size()})
+      if (size != n) in.fail("the integrator state does not match the particles");
+  }
   if (s.position_at_build_m.size() != p.moving_count) in.fail("the build positions do not match the moving particles");
   if (!(s.time_step_s > 0.0) || !(s.skin_m > 0.0) || !std::isfinite(s.time_s))
     in.fail("a non-positive time step or skin, or a non-finite clock");

@@ -3,7 +3,8 @@
 // arrays bit for bit (store order, ids, forces of the last step), the clock and step counters,
 // the positions at the last neighbour-list build (the list is rebuilt from them, so it is the
 // same list), which walls are active, and every touching contact with its history. The
-// integrator's predicted velocities need not be kept: each step sets them before using them.
+// integrator's predicted velocities and dashpot rates are kept too: the implicit-damping
+// predictor (simulation.hpp) starts from the last ones; the other schemes set them before use.
 #include <cstdint>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct SimulationSnapshot {
   std::vector<ContactState> pair_contacts;  // touching particle pairs
   std::vector<ContactState> wall_contacts;  // touching particle-wall contacts
   RigidBodies bodies;                       // clumps (member_index is recomputed on restore)
+  // Integrator state, per particle (store order); absent (empty) in a snapshot of an older build.
+  std::vector<Vec3> eval_velocity_m_s, eval_angular_velocity_rad_s;  // m/s, rad/s
+  std::vector<double> damping_rate_per_s, spin_damping_rate_per_s;   // 1/s
 };
 
 void write_snapshot(ArchiveWriter& out, const SimulationSnapshot& s);

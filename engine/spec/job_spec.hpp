@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/clump_library.hpp"
+#include "integrate/rayleigh_time.hpp"
 
 namespace scree {
 
@@ -188,7 +189,8 @@ struct AtRestSpec {
 
 struct RunSpec {
   double end_time_s = 10.0;
-  double time_step_s = 0.0;  // 0: automatic (0.2 x smallest Rayleigh time)
+  double time_step_s = 0.0;                             // 0: automatic (rayleigh_fraction x smallest Rayleigh time)
+  double rayleigh_fraction = kDefaultRayleighFraction;  // the automatic step's fraction of T_R, (0, 0.5]
   std::uint64_t seed = 1;
   double output_interval_s = 0.05;
   double settle_max_time_s = 3.0;  // limit of the settling phase in the closed tank
@@ -196,7 +198,8 @@ struct RunSpec {
   // velocities are zeroed when settling ends, so its residual motion never reaches the flow.
   AtRestSpec settle_at_rest{"speed_quantile", 0.01, 0.99, 0.0, 0.1, 0.0};
   AtRestSpec at_rest;  // the end of the flow
-  // "synchronized_verlet" (default) | "velocity_verlet" (LIGGGHTS fix nve/sphere); simulation.hpp
+  // "synchronized_verlet" (default) | "velocity_verlet" (LIGGGHTS fix nve/sphere) |
+  // "synchronized_implicit_damping" (its dashpots stable for about twice the step); simulation.hpp
   std::string integrator = "synchronized_verlet";
 
   bool operator==(const RunSpec&) const = default;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/map_crs.hpp"
+#include "integrate/rayleigh_time.hpp"
 #include "spec/job_spec_json.hpp"
 #include "spec/job_spec_sections.hpp"
 #include "spec/json_fields.hpp"
@@ -68,6 +69,8 @@ void parse_run(const nlohmann::json* value, RunSpec& run, FieldErrors& errors) {
   if (!r.usable()) return;
   const bool end_ok = r.number("end_time_s", run.end_time_s, Bounds::positive());
   r.number("time_step_s", run.time_step_s, Bounds::non_negative());
+  r.number("rayleigh_fraction", run.rayleigh_fraction,
+           {Bounds::Edge::exclusive, 0.0, Bounds::Edge::inclusive, kMaxRayleighFraction});
   r.unsigned_integer("seed", run.seed);
   const bool interval_ok = r.number("output_interval_s", run.output_interval_s, Bounds::positive());
   if (end_ok && interval_ok && run.output_interval_s > run.end_time_s) {
@@ -76,7 +79,7 @@ void parse_run(const nlohmann::json* value, RunSpec& run, FieldErrors& errors) {
   r.number("settle_max_time_s", run.settle_max_time_s, Bounds::non_negative());
   parse_at_rest(r.child("settle_at_rest"), r.pointer_to("settle_at_rest"), run.settle_at_rest, errors);
   parse_at_rest(r.child("at_rest"), r.pointer_to("at_rest"), run.at_rest, errors);
-  r.choice("integrator", run.integrator, {"synchronized_verlet", "velocity_verlet"});
+  r.choice("integrator", run.integrator, {"synchronized_verlet", "velocity_verlet", "synchronized_implicit_damping"});
   r.finish();
 }
 

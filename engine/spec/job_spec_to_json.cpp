@@ -77,14 +77,18 @@ json at_rest_json(const AtRestSpec& a) {
 }
 
 json run_json(const RunSpec& r) {
-  return {{"end_time_s", r.end_time_s},
-          {"time_step_s", r.time_step_s},
-          {"seed", r.seed},
-          {"output_interval_s", r.output_interval_s},
-          {"settle_max_time_s", r.settle_max_time_s},
-          {"settle_at_rest", at_rest_json(r.settle_at_rest)},
-          {"at_rest", at_rest_json(r.at_rest)},
-          {"integrator", r.integrator}};
+  json j = {{"end_time_s", r.end_time_s},
+            {"time_step_s", r.time_step_s},
+            {"seed", r.seed},
+            {"output_interval_s", r.output_interval_s},
+            {"settle_max_time_s", r.settle_max_time_s},
+            {"settle_at_rest", at_rest_json(r.settle_at_rest)},
+            {"at_rest", at_rest_json(r.at_rest)},
+            {"integrator", r.integrator}};
+  // Written only when not the default: the documents (and so the hashes of every cache and run
+  // store) of the specs from before this field stay what they were.
+  if (r.rayleigh_fraction != kDefaultRayleighFraction) j["rayleigh_fraction"] = r.rayleigh_fraction;
+  return j;
 }
 
 // The document as for a flume job; spec_json::write_scenario_json adds "scenario" and, for a

@@ -254,6 +254,12 @@ TEST(DistributedFlumeJob, RefusesClumpsAndLoadsAtTheirPointers) {
   EXPECT_EQ(errors[0].pointer, "/species/1/shape");
   const Communicator world;
   EXPECT_THROW(run_flume_job_on_ranks(world, spec, {}), InvalidInput);
+  // The implicit-damping predictor's state does not travel with a migrating grain.
+  JobSpec implicit = quick_spec("phi_33.json");
+  implicit.run.integrator = "synchronized_implicit_damping";
+  const FieldErrors refused = ranks_refusal(implicit);
+  ASSERT_EQ(refused.size(), 1u);
+  EXPECT_EQ(refused[0].pointer, "/run/integrator");
 }
 
 }  // namespace

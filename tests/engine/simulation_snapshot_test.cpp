@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cstring>
+#include <tuple>
 
 #include "core/rng.hpp"
 #include "engine/test_scene.hpp"
@@ -24,8 +25,9 @@ std::vector<Wall> open_box(double length_m) {
 
 // Grains poured onto a bed of fixed spheres in a box: sliding, rolling (epsd2) and wall contacts
 // with history, a gate that opens mid-run, neighbour rebuilds and spatial sorts.
-SimulationSettings settings() {
+SimulationSettings settings(Integrator integrator = Integrator::synchronized_verlet) {
   SimulationSettings s;
+  s.integrator = integrator;
   s.rolling_model = RollingModel::epsd2;
   s.parallel_min_items = 1;  // the parallel loops too, when the test runs with two threads
   return s;
@@ -34,7 +36,7 @@ std::vector<std::vector<InteractionParameters>> interactions() {
   return test::uniform_interactions(1, {0.5, 0.2, 0.3});
 }
 
-Simulation make_pile() {
+Simulation make_pile(Integrator integrator = Integrator::synchronized_verlet) {
   Rng rng(5);
   ParticleStore store;
   for (int i = 0; i < 5; ++i)
@@ -48,7 +50,8 @@ Simulation make_pile() {
       base.fixed = true;
       store.add(base);
     }
-  return Simulation(settings(), {Material{"rock", 5e7, 0.25}}, interactions(), std::move(store), open_box(0.1));
+  return Simulation(settings(integrator), {Material{"rock", 5e7, 0.25}}, interactions(), std::move(store),
+                    open_box(0.1));
 }
 
 void expect_same_state(const Simulation& a, const Simulation& b) {
@@ -65,11 +68,14 @@ void expect_same_state(const Simulation& a, const Simulation& b) {
   EXPECT_EQ(a.time_s(), b.time_s());
 }
 
-class SnapshotThreads : public ::testing::TestWithParam<int> {};
+// Threads, and the integrator: the implicit-damping predictor starts from the snapshot's v* and
+// dashpot rates.
+class SnapshotThreads : public ::testing::TestWithParam<std::tuple<int, Integrator>> {};
 
 TEST_P(SnapshotThreads, ContinuedRunIsBitwiseTheUninterruptedOne) {
-  omp_set_num_threads(GetParam());
-  Simulation original = make_pile();
+  const auto [threads, integrator] = GetParam();
+  omp_set_num_threads(threads);
+  Simulation original = make_pile(integrator);
   original.run_until(0.15);                              // the pile has landed: many touching contacts with history
   original.set_wall_velocity(2, Vec3(-0.05, 0.0, 0.0));  // a side wall pushes in
   ArchiveWriter out;
@@ -82,7 +88,8 @@ TEST_P(SnapshotThreads, ContinuedRunIsBitwiseTheUninterruptedOne) {
   EXPECT_TRUE(in.at_end());
   EXPECT_GT(snap.pair_contacts.size(), 50u);
   EXPECT_GT(snap.wall_contacts.size(), 0u);
-  Simulation resumed(settings(), {Material{"rock", 5e7, 0.25}}, interactions(), std::move(snap), open_box(0.1));
+  Simulation resumed(settings(integrator), {Material{"rock", 5e7, 0.25}}, interactions(), std::move(snap),
+                     open_box(0.1));
   EXPECT_EQ(resumed.wall_velocity_m_s(2), Vec3(-0.05, 0.0, 0.0));
   resumed.run_until(0.2);
   EXPECT_EQ(original.walls()[2].vertex(0), resumed.walls()[2].vertex(0));
@@ -90,7 +97,10 @@ TEST_P(SnapshotThreads, ContinuedRunIsBitwiseTheUninterruptedOne) {
   expect_same_state(original, resumed);
 }
 
-INSTANTIATE_TEST_SUITE_P(Threads, SnapshotThreads, ::testing::Values(1, 2));
+INSTANTIATE_TEST_SUITE_P(Threads, SnapshotThreads,
+                         ::testing::Combine(::testing::Values(1, 2),
+                                            ::testing::Values(Integrator::synchronized_verlet,
+                                                              Integrator::synchronized_implicit_damping)));
 
 TEST(Snapshot, TruncatedArchiveIsAClearError) {
   Simulation sim = make_pile();

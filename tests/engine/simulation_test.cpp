@@ -98,8 +98,8 @@ TEST(History, ContactOpeningClearsHistory) {
   EXPECT_EQ(sim.contact_elastic_energy_j(), 0.0);
 }
 
-Simulation make_pile(int threads, std::size_t parallel_min_items = 1, double skin_m = 0.0,
-                     int sort_every_rebuilds = 16) {
+Simulation make_pile(int threads, std::size_t parallel_min_items = 1, double skin_m = 0.0, int sort_every_rebuilds = 16,
+                     Integrator integrator = Integrator::synchronized_verlet) {
   omp_set_num_threads(threads);
   Rng rng(5);
   ParticleStore store;
@@ -115,6 +115,7 @@ Simulation make_pile(int threads, std::size_t parallel_min_items = 1, double ski
   s.parallel_min_items = parallel_min_items;  // 1: exercise the parallel loops even for this small pile
   s.skin_m = skin_m;
   s.sort_every_rebuilds = sort_every_rebuilds;
+  s.integrator = integrator;
   return Simulation(s, {Material{"rock", 1e8, 0.25}}, test::uniform_interactions(1, {0.5, 0.2, 0.3}), std::move(store),
                     closed_box(0.1));
 }
@@ -137,6 +138,27 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
   }
   EXPECT_EQ(one.diagnostics().kinetic_energy_total_j(), two.diagnostics().kinetic_energy_total_j());
   EXPECT_GT(one.diagnostics().contacts_moving_moving, 200u);
+}
+
+// The implicit-damping predictor reads each particle's own dashpot rates, summed by the gather in
+// a fixed order, and its last v*: no bit may depend on the threads either (with spatial sorts).
+TEST(Determinism, TheImplicitDampingPredictorGivesTheSameBitsOnOneAndTwoThreads) {
+  Simulation one = make_pile(1, 1, 0.0, 4, Integrator::synchronized_implicit_damping);
+  one.run_steps(12000);
+  Simulation two = make_pile(2, 1, 0.0, 4, Integrator::synchronized_implicit_damping);
+  two.run_steps(12000);
+  Simulation synchronised = make_pile(1, 1, 0.0, 4);
+  synchronised.run_steps(12000);
+  omp_set_num_threads(2);
+  ASSERT_EQ(one.particles().size(), two.particles().size());
+  const auto x1 = one.particles().position_m(), x2 = two.particles().position_m();
+  for (std::size_t i = 0; i < x1.size(); ++i)
+    for (int d = 0; d < 3; ++d) ASSERT_EQ(x1[i][d], x2[i][d]) << "particle " << i;
+  EXPECT_EQ(one.diagnostics().kinetic_energy_total_j(), two.diagnostics().kinetic_energy_total_j());
+  EXPECT_GT(one.diagnostics().contacts_moving_moving, 200u);
+  EXPECT_GT(one.neighbor_rebuilds(), 8u);  // spatial sorts happened
+  // It is another scheme: the same pile does not end in the same bits as the synchronised one.
+  EXPECT_NE(one.diagnostics().kinetic_energy_total_j(), synchronised.diagnostics().kinetic_energy_total_j());
 }
 
 // Each particle sums its contacts in the order of its partners' store indices, whatever the cell

@@ -41,6 +41,12 @@ TEST(FlumeScenario, ContactOptionsOfTheSpecReachTheSimulation) {
   EXPECT_EQ(liggghts.simulation.settings().tangential_coulomb, CoulombTest::spring_only);
   EXPECT_EQ(liggghts.simulation.settings().history_frame, HistoryFrame::liggghts);
   EXPECT_EQ(liggghts.simulation.settings().integrator, Integrator::standard_verlet);
+  // The implicit-damping predictor and its larger automatic step, as fractions of the same T_R.
+  spec.run.integrator = "synchronized_implicit_damping";
+  spec.run.rayleigh_fraction = 0.3;
+  const FlumeScenario implicit = build_flume_scenario(spec);
+  EXPECT_EQ(implicit.simulation.settings().integrator, Integrator::synchronized_implicit_damping);
+  EXPECT_DOUBLE_EQ(implicit.simulation.time_step_s(), 1.5 * defaults.simulation.time_step_s());
 }
 
 TEST(FlumeRun, MassIsConservedAndCurvesAreWellFormed) {

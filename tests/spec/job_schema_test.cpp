@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -147,9 +148,19 @@ TEST(JobSchema, DefaultsAreThoseOfTheStructs) {
                                                   "/flume/walls",
                                                   "/species/*/shape/clump",
                                                   "/species/*/shape/spheres"};
+  // Fields to_json writes only when they differ from their default (older specs keep their
+  // canonical form, and so the hashes of every cache): their default is the parsed struct's.
+  const std::map<std::string, double> omitted_at_default = {
+      {"/run/rayleigh_fraction", minimal.spec->run.rayleigh_fraction}};
   int compared = 0;
   for (const auto& f : schema_fields()) {
     if (f.is_item || f.pattern.empty()) continue;
+    if (const auto omitted = omitted_at_default.find(f.pattern); omitted != omitted_at_default.end()) {
+      EXPECT_FALSE(doc.contains(json::json_pointer(f.pointer))) << f.pattern;
+      EXPECT_EQ(f.node.value("default", -1.0), omitted->second) << f.pattern;
+      ++compared;
+      continue;
+    }
     if (f.node.contains("default")) {
       const json& d = f.pattern.rfind("/flume/segments/*/", 0) == 0            ? segment_doc
                       : f.pattern.rfind("/flume/meshes/*/", 0) == 0            ? mesh_doc

@@ -188,7 +188,10 @@ TEST(Integrator, VelocityVerletEvaluatesForcesWithTheHalfStepVelocity) {
   s.air_drag = {1000.0, 0.47};  // dense "air" so that drag and gravity are comparable
   const double m = rho * 4.0 / 3.0 * kPi * r * r * r;
   auto accel = [&](const Vec3& v) -> Vec3 { return g + s.air_drag.force_n(r, v) / m; };
-  for (Integrator integrator : {Integrator::standard_verlet, Integrator::synchronized_verlet}) {
+  // With no contact the implicit-damping predictor has no dashpot of its own (c = 0): it is the
+  // synchronised prediction exactly.
+  for (Integrator integrator :
+       {Integrator::standard_verlet, Integrator::synchronized_verlet, Integrator::synchronized_implicit_damping}) {
     s.integrator = integrator;
     ParticleStore store;
     store.add(test::sphere(Vec3(0, 0, 1.0), r, rho, v0));
@@ -217,20 +220,22 @@ TEST(Integrator, SynchronisedDashpotsAreStableForHalfTheStepOfTheStandardScheme)
   // the synchronised scheme at c = 1.4 the linear mode grows (its eigenvalue is below -1) until
   // the no-pull clamp holds it: the sphere then jumps by about 1 % of d0 every step, about a
   // wrong overlap, while its full-step velocity reads almost zero.
-  const double r = 0.005, rho = 2650, youngs = 1e9, poisson = 0.25, e = 0.01, gravity = 57.0;
+  const double r = 0.005, rho = 2650, youngs = 1e9, poisson = 0.25, e = 0.01;
   const double m = rho * 4.0 / 3.0 * kPi * r * r * r;
   const double e_star = youngs / (2.0 * (1.0 - poisson * poisson));  // sphere on a like rigid wall
-  // Hertz: m g = 4/3 E* sqrt(R) d0^1.5.
-  const double d0 = std::pow(3.0 * m * gravity / (4.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
-  const double stiffness = 2.0 * e_star * std::sqrt(r * d0);
   const double eta = hertz_damping_factor(e, DampingModel::exact_no_pull);
-  const double gamma_per_kg = eta * std::sqrt(m * stiffness) / m;
   const double rayleigh = rayleigh_time_s(r, rho, Material{"rock", youngs, poisson});
   struct End {
     double overlap_error = 0.0;  // |d - d0| / d0 at the end
     double largest_jump = 0.0;   // the largest |z(k+1) - z(k)| / d0 over the last steps
   };
-  auto settle = [&](Integrator integrator, double c) {
+  // A heavier load stiffens the contact (S_n grows as g^(1/3)): c = gamma dt / m grows at a dt
+  // the Rayleigh limit still allows.
+  auto settle = [&](Integrator integrator, double c, double gravity = 57.0) {
+    // Hertz: m g = 4/3 E* sqrt(R) d0^1.5.
+    const double d0 = std::pow(3.0 * m * gravity / (4.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+    const double stiffness = 2.0 * e_star * std::sqrt(r * d0);
+    const double gamma_per_kg = eta * std::sqrt(m * stiffness) / m;
     SimulationSettings s;
     s.gravity_m_s2 = Vec3(0, 0, -gravity);
     s.integrator = integrator;
@@ -262,6 +267,15 @@ TEST(Integrator, SynchronisedDashpotsAreStableForHalfTheStepOfTheStandardScheme)
   const End chatter = settle(Integrator::synchronized_verlet, 1.4);
   EXPECT_GT(chatter.overlap_error, 0.1);
   EXPECT_GT(chatter.largest_jump, 1e-3);
+  // The implicit-damping predictor (simulation.hpp) settles this sphere far beyond both limits:
+  // against a fixed partner its own dashpot is the whole dashpot, taken by backward Euler.
+  for (const auto& [c, gravity] : {std::pair{1.4, 57.0}, {2.5, 57.0 * 30.0}}) {
+    const End end = settle(Integrator::synchronized_implicit_damping, c, gravity);
+    EXPECT_LT(end.overlap_error, 1e-6) << "c " << c;
+    EXPECT_LT(end.largest_jump, 1e-9) << "c " << c;
+  }
+  // At that load and c the standard scheme is past its own limit of 2.
+  EXPECT_GT(settle(Integrator::standard_verlet, 2.5, 57.0 * 30.0).largest_jump, 1e-3);
 }
 
 }  // namespace
