@@ -193,6 +193,8 @@ def main(argv):
     ap.add_argument("--limit-force", action="store_true",
                     help="model hertz limitForce on (no attractive normal force, like Scree's exact_no_pull)")
     ap.add_argument("--check-timestep", action="store_true", help="add fix check/timestep/gran")
+    ap.add_argument("--timestep", type=float, default=None,
+                    help="LIGGGHTS's time step (s); default: the state's (the step Scree ran at)")
     ap.add_argument("--until-rest", type=float, default=None, metavar="SPEED",
                     help="stop the flow early once no grain is faster than SPEED (m/s) at two checks in a row, "
                          "checked every --check-every seconds and not before --min-time; --flow-time stays the limit")
@@ -226,7 +228,7 @@ def main(argv):
         print("warning: gate_open_time_s = %g s; the LIGGGHTS deck opens the gate at t = 0" % gate_open,
               file=sys.stderr)
     flow_time = args.flow_time if args.flow_time is not None else spec.get("run", {}).get("end_time_s", DEFAULT_END_TIME_S)
-    dt = state["time_step_s"]
+    dt = args.timestep if args.timestep is not None else state["time_step_s"]
     steps = int(math.ceil(flow_time / dt - 1e-9))
     thermo = args.thermo_every or max(1, steps // 20)
 

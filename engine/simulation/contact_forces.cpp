@@ -111,35 +111,33 @@ inline void gather_block_inputs(const PairLoopArrays& a, const std::uint32_t* pa
 }
 
 // Scatter: the owner's share added to its sum (in pair order), the partner's share written to
-// its own contiguous slot (see PairList::partner_slot), the updated history stored.
+// its own contiguous slot (see PairList::partner_slot), the updated history stored. With
+// kDashpots (the implicit predictor, simulation.hpp) also the dashpots' shares: gamma_n, and
+// gamma_t = gamma_n sqrt(S_t/S_n) times each side's squared lever arm.
+template <bool kDashpots>
 inline void scatter_block_results(const PairLoopArrays& a, const std::uint32_t* pair_of, const PairBlock& block) {
   for (std::size_t s = 0; s < block.count; ++s) {
     const std::uint32_t k = pair_of[s], i = a.owner[k], j = a.partner[k];
     const Vec3 force(block.fx[s], block.fy[s], block.fz[s]);
     a.owner_force[i] += force;
     a.owner_torque[i] += Vec3(block.tix[s], block.tiy[s], block.tiz[s]);
+    [[maybe_unused]] double gamma_n = 0.0, gamma_t = 0.0;
+    if constexpr (kDashpots) {
+      gamma_n = block.normal_damping_n_s_m[s];
+      gamma_t = gamma_n * block.tangential_damping_ratio[s];
+      a.owner_dashpot[i].translation_n_s_m += gamma_n;
+      a.owner_dashpot[i].rotation_n_m_s += gamma_t * (block.arm_i_m[s] * block.arm_i_m[s]);
+    }
     if (j < a.moving) {
       const std::uint32_t q = a.partner_slot[k];
       a.partner_touching[q] = 1;
       a.partner_force[q] = force;
       a.partner_torque[q] = Vec3(block.tjx[s], block.tjy[s], block.tjz[s]);
+      if constexpr (kDashpots) a.partner_dashpot[q] = {gamma_n, gamma_t * (block.arm_j_m[s] * block.arm_j_m[s])};
     }
     ContactHistory& h = a.history[k];
     h.shear_m = Vec3(block.sx[s], block.sy[s], block.sz[s]);
     h.rolling_torque_n_m = Vec3(block.mx[s], block.my[s], block.mz[s]);
-  }
-}
-
-// The implicit predictor's shares (simulation.hpp): gamma_n, and gamma_t = gamma_n sqrt(S_t/S_n)
-// times each side's squared lever arm; the owner's added to its sum, the partner's in its slot.
-inline void scatter_block_dashpots(const PairLoopArrays& a, const std::uint32_t* pair_of, const PairBlock& block) {
-  for (std::size_t s = 0; s < block.count; ++s) {
-    const std::uint32_t k = pair_of[s], i = a.owner[k], j = a.partner[k];
-    const double gamma_n = block.normal_damping_n_s_m[s];
-    const double gamma_t = gamma_n * block.tangential_damping_ratio[s];
-    a.owner_dashpot[i].translation_n_s_m += gamma_n;
-    a.owner_dashpot[i].rotation_n_m_s += gamma_t * (block.arm_i_m[s] * block.arm_i_m[s]);
-    if (j < a.moving) a.partner_dashpot[a.partner_slot[k]] = {gamma_n, gamma_t * (block.arm_j_m[s] * block.arm_j_m[s])};
   }
 }
 
@@ -202,8 +200,10 @@ void Simulation::pair_forces(double history_dt, std::size_t first_owner, std::si
     if (next_touching_block(a, next, end, block, pair_of) == 0) continue;
     gather_block_inputs(a, pair_of, block);
     pair_block_forces(block, options);
-    scatter_block_results(a, pair_of, block);
-    if (a.owner_dashpot) scatter_block_dashpots(a, pair_of, block);
+    if (a.owner_dashpot)
+      scatter_block_results<true>(a, pair_of, block);
+    else
+      scatter_block_results<false>(a, pair_of, block);
   }
 }
 
@@ -291,6 +291,14 @@ Vec3 Simulation::force_on_walls_n(std::size_t first_wall, std::size_t end_wall) 
 }
 
 void Simulation::gather_forces(double half_kick_dt_s, std::size_t first_particle, std::size_t end_particle) {
+  if (damping_rates_needed_)
+    gather_forces_with<true>(half_kick_dt_s, first_particle, end_particle);
+  else
+    gather_forces_with<false>(half_kick_dt_s, first_particle, end_particle);
+}
+
+template <bool kRates>
+void Simulation::gather_forces_with(double half_kick_dt_s, std::size_t first_particle, std::size_t end_particle) {
   auto f = particles_.force_n();
   auto t = particles_.torque_n_m();
   const bool kick = half_kick_dt_s > 0.0;
@@ -306,11 +314,16 @@ void Simulation::gather_forces(double half_kick_dt_s, std::size_t first_particle
   const std::uint8_t* partner_touching = partner_touching_.data();
   const Vec3* partner_force = partner_force_n_.data();
   const Vec3* partner_torque = partner_torque_n_m_.data();
-  const bool rates = damping_rates_needed_;
+  // The implicit predictor's dashpot rates (simulation.hpp), summed in the forces' order.
+  [[maybe_unused]] const DashpotShare* owner_dashpot = owner_dashpot_sum_.data();
+  [[maybe_unused]] const DashpotShare* partner_dashpot = partner_dashpot_.data();
+  [[maybe_unused]] const DashpotShare* wall_dashpot = wall_dashpot_.data();
   for (std::size_t i = first_particle; i < end_particle; ++i) {
     // Gravity, drag and the owner's shares, summed by pair_forces.
     Vec3 force = owner_force[i];
     Vec3 torque = owner_torque[i];
+    [[maybe_unused]] DashpotShare dashpots;
+    if constexpr (kRates) dashpots = owner_dashpot[i];
     // Branch-free: about half the listed pairs touch, in no predictable pattern, so a skipped
     // slot costs a mispredicted branch. An open slot adds flag 0 x (its last, finite value; slots
     // are zeroed at each rebuild) = a signed zero, which leaves the sum's value unchanged.
@@ -318,14 +331,25 @@ void Simulation::gather_forces(double half_kick_dt_s, std::size_t first_particle
       const double on = partner_touching[q];
       force -= on * partner_force[q];
       torque += on * partner_torque[q];
+      if constexpr (kRates) {
+        dashpots.translation_n_s_m += on * partner_dashpot[q].translation_n_s_m;
+        dashpots.rotation_n_m_s += on * partner_dashpot[q].rotation_n_m_s;
+      }
     }
     for (std::uint32_t k = wall_contact_start_[i]; k < wall_contact_start_[i + 1]; ++k) {
       force += wall_force_n_[k];
       torque += wall_torque_n_m_[k];
+      if constexpr (kRates) {
+        dashpots.translation_n_s_m += wall_dashpot[k].translation_n_s_m;
+        dashpots.rotation_n_m_s += wall_dashpot[k].rotation_n_m_s;
+      }
     }
     f[i] = force;
     t[i] = torque;
-    if (rates) store_damping_rates(i);
+    if constexpr (kRates) {
+      damping_rate_per_s_[i] = dashpots.translation_n_s_m * inv_m[i];
+      spin_damping_rate_per_s_[i] = dashpots.rotation_n_m_s * inv_i[i];
+    }
     // The closing half kick of the step, v(t+dt) = v(t+dt/2) + a(t+dt) dt/2, fused here to save
     // a parallel loop and its barrier.
     if (kick) {
@@ -333,22 +357,6 @@ void Simulation::gather_forces(double half_kick_dt_s, std::size_t first_particle
       w[i] += (half_kick_dt_s * inv_i[i]) * torque;
     }
   }
-}
-
-void Simulation::store_damping_rates(std::size_t i) {
-  // The sums in the forces' order (owner's pairs, partner slots, wall contacts): thread-independent.
-  DashpotShare sum = owner_dashpot_sum_[i];
-  for (std::uint32_t q = pairs_.partner_start[i]; q < pairs_.partner_start[i + 1]; ++q) {
-    const double on = partner_touching_[q];
-    sum.translation_n_s_m += on * partner_dashpot_[q].translation_n_s_m;
-    sum.rotation_n_m_s += on * partner_dashpot_[q].rotation_n_m_s;
-  }
-  for (std::uint32_t k = wall_contact_start_[i]; k < wall_contact_start_[i + 1]; ++k) {
-    sum.translation_n_s_m += wall_dashpot_[k].translation_n_s_m;
-    sum.rotation_n_m_s += wall_dashpot_[k].rotation_n_m_s;
-  }
-  damping_rate_per_s_[i] = sum.translation_n_s_m * particles_.inverse_mass_per_kg()[i];
-  spin_damping_rate_per_s_[i] = sum.rotation_n_m_s * particles_.inverse_inertia_per_kg_m2()[i];
 }
 
 bool Simulation::step_uses_team() const {

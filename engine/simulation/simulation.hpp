@@ -277,13 +277,14 @@ class Simulation {
   void resolve_surface_contacts(std::uint32_t first, std::uint32_t end);
   void update_next_removal_time();
   void gather_forces(double half_kick_dt_s, std::size_t first_particle, std::size_t end_particle);
+  template <bool kRates>  // kRates: also the implicit predictor's dashpot rates
+  void gather_forces_with(double half_kick_dt_s, std::size_t first_particle, std::size_t end_particle);
   // Every per-step loop over the moving particles (the drift and the three stages of the forces)
   // splits them the same way: thread t of `threads` takes the contiguous particles
   // [thread_first_particle(t), thread_first_particle(t + 1)), balanced on the listed pairs they
   // own plus a per-particle share.
   std::size_t thread_first_particle(std::size_t thread, std::size_t threads) const;
-  bool step_uses_team() const;                     // whether the per-step loops run on the team (all or none)
-  void store_damping_rates(std::size_t particle);  // in gather_forces, for the implicit predictor
+  bool step_uses_team() const;  // whether the per-step loops run on the team (all or none)
   // Rebuild and recompute forces at the current state, no history increment (histories_collected:
   // as rebuild_neighbors).
   void refresh(bool histories_collected = false);
