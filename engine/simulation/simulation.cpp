@@ -178,7 +178,12 @@ DriftArrays drift_arrays(ParticleStore& p, std::vector<Vec3>& eval_v, std::vecto
 // than half the skin since the list was built. Takes everything by value: as a lambda capturing
 // the step's scalars and spans by reference, every store to a double forced the compiler to
 // reload them, and the drift took 32 % more time (perf samples on the Phi_L 0 % flow, one thread).
-bool drift_range(DriftArrays a, std::size_t begin, std::size_t end, double dt, bool synchronized, double limit2) {
+//
+// The velocity the next forces see: v(t+dt/2) (standard Verlet), v(t+dt/2) + a dt/2
+// (synchronised), or with the particle's own dashpots implicit (simulation.hpp): v* =
+// (v(t+dt/2) + a dt/2 + (dt/2) c v*_old) / (1 + (dt/2) c), c its dashpot rate of the last evaluation.
+template <Integrator kScheme>
+bool drift_range(DriftArrays a, std::size_t begin, std::size_t end, double dt, double limit2) {
   const double half = 0.5 * dt;
   bool any = false;
   for (std::size_t i = begin; i < end; ++i) {
@@ -187,36 +192,32 @@ bool drift_range(DriftArrays a, std::size_t begin, std::size_t end, double dt, b
     a.v[i] += dv;
     a.w[i] += dw;
     a.x[i] += dt * a.v[i];
-    a.eval_v[i] = synchronized ? Vec3(a.v[i] + dv) : a.v[i];
-    a.eval_w[i] = synchronized ? Vec3(a.w[i] + dw) : a.w[i];
-    if ((a.x[i] - a.position_at_build[i]).squaredNorm() > limit2) any = true;
-  }
-  return any;
-}
-
-// The same with the implicit-damping predictor (simulation.hpp): v* = (v(t+dt/2) + a dt/2 +
-// (dt/2) c v*_old) / (1 + (dt/2) c), c the particle's own dashpot rate of the last evaluation.
-bool drift_range_implicit_damping(DriftArrays a, std::size_t begin, std::size_t end, double dt, double limit2) {
-  const double half = 0.5 * dt;
-  bool any = false;
-  for (std::size_t i = begin; i < end; ++i) {
-    const Vec3 dv = (half * a.inv_m[i]) * a.f[i];
-    const Vec3 dw = (half * a.inv_i[i]) * a.t[i];
-    a.v[i] += dv;
-    a.w[i] += dw;
-    a.x[i] += dt * a.v[i];
-    const double cv = half * a.damping_rate[i], cw = half * a.spin_damping_rate[i];
-    a.eval_v[i] = (a.v[i] + dv + cv * a.eval_v[i]) / (1.0 + cv);
-    a.eval_w[i] = (a.w[i] + dw + cw * a.eval_w[i]) / (1.0 + cw);
+    if constexpr (kScheme == Integrator::standard_verlet) {
+      a.eval_v[i] = a.v[i];
+      a.eval_w[i] = a.w[i];
+    } else if constexpr (kScheme == Integrator::synchronized_verlet) {
+      a.eval_v[i] = a.v[i] + dv;
+      a.eval_w[i] = a.w[i] + dw;
+    } else {
+      const double cv = half * a.damping_rate[i], cw = half * a.spin_damping_rate[i];
+      a.eval_v[i] = (a.v[i] + dv + cv * a.eval_v[i]) / (1.0 + cv);
+      a.eval_w[i] = (a.w[i] + dw + cw * a.eval_w[i]) / (1.0 + cw);
+    }
     if ((a.x[i] - a.position_at_build[i]).squaredNorm() > limit2) any = true;
   }
   return any;
 }
 
 bool drift(const DriftArrays& a, std::size_t begin, std::size_t end, double dt, Integrator integrator, double limit2) {
-  if (integrator == Integrator::synchronized_implicit_damping)
-    return drift_range_implicit_damping(a, begin, end, dt, limit2);
-  return drift_range(a, begin, end, dt, integrator == Integrator::synchronized_verlet, limit2);
+  switch (integrator) {
+    case Integrator::standard_verlet:
+      return drift_range<Integrator::standard_verlet>(a, begin, end, dt, limit2);
+    case Integrator::synchronized_implicit_damping:
+      return drift_range<Integrator::synchronized_implicit_damping>(a, begin, end, dt, limit2);
+    case Integrator::synchronized_verlet:
+      break;
+  }
+  return drift_range<Integrator::synchronized_verlet>(a, begin, end, dt, limit2);
 }
 
 }  // namespace
