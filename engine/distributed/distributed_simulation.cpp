@@ -11,7 +11,8 @@ namespace scree {
 
 namespace {
 
-constexpr std::size_t kDoublesPerGhost = 15;  // position, velocity, spin, force, torque
+// position, velocity, spin, force, torque; the predictor's eval velocity and spin, its two rates
+constexpr std::size_t kDoublesPerGhost = 23;
 constexpr std::uint32_t kGone = 0xffffffffu;  // a removed particle's new index
 constexpr std::size_t kBalanceBins = 1024;
 // Skins a particle may move between two exchanges. Larger: fewer exchanges (each costs several
@@ -119,7 +120,7 @@ void append_block(const RecordMessage& in, bool fixed, Assembled& out) {
   ParticleArrays& p = out.snapshot.particles;
   for (const std::size_t k : order) {
     const ParticleRecord& r = in.particles[k];
-    append_to_arrays(r, p);
+    append_to_snapshot(r, out.snapshot);
     if (!fixed) ++p.moving_count;
     out.key.push_back(r.key);
     out.owned.push_back(r.owned);
@@ -286,7 +287,7 @@ void DistributedSimulation::redistribute(const SimulationSnapshot& local, const 
     if (!owned[i]) continue;
     const double x = p.position_m[i].x();
     const auto [first, last] = bricks_.holders(x, ghost_width_m_);
-    ParticleRecord record = particle_record(p, i, key[i]);
+    ParticleRecord record = particle_record(local, i, key[i]);
     record.owner_rank = bricks_.owner(x);
     const auto [walls, wall_count] = wall_contacts_of(local.wall_contacts, p.id[i]);
     for (int r = first; r <= last; ++r) {
@@ -321,7 +322,7 @@ void DistributedSimulation::redistribute(const SimulationSnapshot& local, const 
       a.owned.push_back(owned[i]);
       a.owner_rank.push_back(owner_rank[i]);
     }
-    local_->replace_moving_particles(a.snapshot.particles, a.snapshot.pair_contacts, a.snapshot.wall_contacts);
+    local_->replace_moving_particles(a.snapshot);
   } else {
     ++stats_.rebalances;
     local_.reset();
@@ -377,12 +378,17 @@ void DistributedSimulation::update_ghosts() {
   const auto f = p.force_n();
   const auto t = p.torque_n_m();
   double* out = send_buffer_.data();
-  for (const std::uint32_t i : send_index_)
-    for (const Vec3* field : {&x[i], &v[i], &w[i], &f[i], &t[i]}) {
+  for (const std::uint32_t i : send_index_) {
+    const Simulation::PredictorState predictor = local_->predictor_state(i);
+    for (const Vec3* field :
+         {&x[i], &v[i], &w[i], &f[i], &t[i], &predictor.eval_velocity_m_s, &predictor.eval_angular_velocity_rad_s}) {
       *out++ = field->x();
       *out++ = field->y();
       *out++ = field->z();
     }
+    *out++ = predictor.damping_rate_per_s;
+    *out++ = predictor.spin_damping_rate_per_s;
+  }
   comm_.neighbour_exchange(send_buffer_, send_counts_, send_offsets_, receive_buffer_, receive_counts_,
                            receive_offsets_);
   const double* in = receive_buffer_.data();
@@ -390,6 +396,12 @@ void DistributedSimulation::update_ghosts() {
     const Vec3 xi(in[0], in[1], in[2]), vi(in[3], in[4], in[5]), wi(in[6], in[7], in[8]), fi(in[9], in[10], in[11]),
         ti(in[12], in[13], in[14]);
     local_->overwrite_moving_state(i, xi, vi, wi, fi, ti);
+    Simulation::PredictorState predictor;
+    predictor.eval_velocity_m_s = Vec3(in[15], in[16], in[17]);
+    predictor.eval_angular_velocity_rad_s = Vec3(in[18], in[19], in[20]);
+    predictor.damping_rate_per_s = in[21];
+    predictor.spin_damping_rate_per_s = in[22];
+    local_->overwrite_predictor_state(i, predictor);
     in += kDoublesPerGhost;
   }
   stats_.ghost_update_bytes += send_buffer_.size() * sizeof(double);
@@ -527,7 +539,7 @@ SimulationSnapshot DistributedSimulation::gather(std::vector<std::uint64_t>* mov
   RecordWriter out;
   for (std::size_t i = 0; i < (with_fixed ? p.id.size() : p.moving_count); ++i) {
     if (!owned_[i]) continue;
-    ParticleRecord record = particle_record(p, i, key_[i]);
+    ParticleRecord record = particle_record(local, i, key_[i]);
     record.owned = 1;
     record.owner_rank = comm_.rank();
     const auto [walls, wall_count] = wall_contacts_of(local.wall_contacts, p.id[i]);

@@ -14,7 +14,8 @@ Vec3 get(const double (&from)[3]) { return Vec3(from[0], from[1], from[2]); }
 
 }  // namespace
 
-ParticleRecord particle_record(const ParticleArrays& p, std::size_t i, std::uint64_t key) {
+ParticleRecord particle_record(const SimulationSnapshot& s, std::size_t i, std::uint64_t key) {
+  const ParticleArrays& p = s.particles;
   ParticleRecord r;
   r.key = key;
   r.id = p.id[i];
@@ -31,6 +32,12 @@ ParticleRecord particle_record(const ParticleArrays& p, std::size_t i, std::uint
   r.material = p.material[i];
   r.species = p.species[i];
   r.fixed = i >= p.moving_count;
+  if (s.eval_velocity_m_s.size() == p.id.size() && s.damping_rate_per_s.size() == p.id.size()) {
+    put(r.eval_velocity_m_s, s.eval_velocity_m_s[i]);
+    put(r.eval_angular_velocity_rad_s, s.eval_angular_velocity_rad_s[i]);
+    r.damping_rate_per_s = s.damping_rate_per_s[i];
+    r.spin_damping_rate_per_s = s.spin_damping_rate_per_s[i];
+  }
   return r;
 }
 
@@ -88,7 +95,8 @@ void read_records(const std::string& bytes, RecordMessage& into) {
   if (!in.at_end()) in.fail("bytes after the last record");
 }
 
-void append_to_arrays(const ParticleRecord& r, ParticleArrays& p) {
+void append_to_snapshot(const ParticleRecord& r, SimulationSnapshot& s) {
+  ParticleArrays& p = s.particles;
   p.position_m.push_back(get(r.position_m));
   p.velocity_m_s.push_back(get(r.velocity_m_s));
   p.angular_velocity_rad_s.push_back(get(r.angular_velocity_rad_s));
@@ -102,6 +110,10 @@ void append_to_arrays(const ParticleRecord& r, ParticleArrays& p) {
   p.material.push_back(r.material);
   p.species.push_back(r.species);
   p.id.push_back(r.id);
+  s.eval_velocity_m_s.push_back(get(r.eval_velocity_m_s));
+  s.eval_angular_velocity_rad_s.push_back(get(r.eval_angular_velocity_rad_s));
+  s.damping_rate_per_s.push_back(r.damping_rate_per_s);
+  s.spin_damping_rate_per_s.push_back(r.spin_damping_rate_per_s);
 }
 
 }  // namespace scree

@@ -16,6 +16,9 @@ struct ParticleRecord {
   std::uint64_t key = 0, id = 0;
   double position_m[3], velocity_m_s[3], angular_velocity_rad_s[3], force_n[3], torque_n_m[3];
   double radius_m = 0.0, mass_kg = 0.0, inverse_mass_per_kg = 0.0, inertia_kg_m2 = 0.0, inverse_inertia_per_kg_m2 = 0.0;
+  // The predictor's state (Simulation::PredictorState): what the last forces saw, the dashpot rates.
+  double eval_velocity_m_s[3] = {0, 0, 0}, eval_angular_velocity_rad_s[3] = {0, 0, 0};
+  double damping_rate_per_s = 0.0, spin_damping_rate_per_s = 0.0;
   std::uint16_t material = 0, species = 0;
   std::uint8_t fixed = 0, owned = 0;  // owned: the receiver owns it (else a ghost)
   std::int32_t owner_rank = 0;
@@ -28,7 +31,9 @@ struct ContactRecord {
   double shear_m[3], rolling_torque_n_m[3];
 };
 
-ParticleRecord particle_record(const ParticleArrays& p, std::size_t i, std::uint64_t key);
+// Particle i of a snapshot, with its predictor state where the snapshot holds one (one entry per
+// particle in its eval and dashpot-rate arrays).
+ParticleRecord particle_record(const SimulationSnapshot& s, std::size_t i, std::uint64_t key);
 ContactRecord contact_record(const ContactState& c);
 ContactState contact_state(const ContactRecord& r);
 
@@ -64,7 +69,8 @@ class RecordWriter {
 // Appends a message's contents to `into`. Throws ArchiveError on a malformed message.
 void read_records(const std::string& bytes, RecordMessage& into);
 
-// Appends record r to store arrays (moving or fixed block as the caller orders them).
-void append_to_arrays(const ParticleRecord& r, ParticleArrays& p);
+// Appends record r to a snapshot's particle arrays and predictor state (moving or fixed block as
+// the caller orders them).
+void append_to_snapshot(const ParticleRecord& r, SimulationSnapshot& s);
 
 }  // namespace scree

@@ -610,16 +610,26 @@ void Simulation::zero_velocities() {
   refresh();
 }
 
-void Simulation::replace_moving_particles(const ParticleArrays& moving, const std::vector<ContactState>& pair_contacts,
-                                          const std::vector<ContactState>& wall_contacts) {
+void Simulation::replace_moving_particles(const SimulationSnapshot& s) {
   if (!bodies_.empty())
     throw InvalidInput(FieldErrors{{"/bodies", "the moving particles of rigid bodies cannot be replaced"}});
-  particles_.replace_moving(moving);
+  particles_.replace_moving(s.particles);
   const std::size_t n = particles_.size(), nm = particles_.moving_count();
   eval_velocity_m_s_.assign(n, Vec3::Zero());
   eval_angular_velocity_rad_s_.assign(n, Vec3::Zero());
   damping_rate_per_s_.assign(n, 0.0);
   spin_damping_rate_per_s_.assign(n, 0.0);
+  const auto copy_moving = [nm](const auto& from, auto& to) {
+    if (from.size() >= nm) std::copy(from.begin(), from.begin() + static_cast<std::ptrdiff_t>(nm), to.begin());
+  };
+  if (s.eval_velocity_m_s.size() == s.particles.id.size() && s.damping_rate_per_s.size() == s.particles.id.size()) {
+    copy_moving(s.eval_velocity_m_s, eval_velocity_m_s_);
+    copy_moving(s.eval_angular_velocity_rad_s, eval_angular_velocity_rad_s_);
+    copy_moving(s.damping_rate_per_s, damping_rate_per_s_);
+    copy_moving(s.spin_damping_rate_per_s, spin_damping_rate_per_s_);
+  }
+  const std::vector<ContactState>& pair_contacts = s.pair_contacts;
+  const std::vector<ContactState>& wall_contacts = s.wall_contacts;
   // The fixed index's cells are as large as the longest reach of a moving particle: built again
   // only when a larger grain has arrived (the fixed particles are the same).
   const auto radii = particles_.radius_m();
@@ -653,7 +663,7 @@ void Simulation::restore_moving_state(const SimulationSnapshot& s) {
                                   s.wall_vertices_m[4 * w + 3]});
     set_wall_velocity(w, s.wall_velocity_m_s[w]);
   }
-  replace_moving_particles(s.particles, s.pair_contacts, s.wall_contacts);
+  replace_moving_particles(s);
   wall_moved_m_ = s.wall_moved_m;  // after the lists, which zero it
   time_s_ = s.time_s;
   steps_ = s.steps;
@@ -668,6 +678,26 @@ void Simulation::overwrite_moving_state(std::size_t i, const Vec3& position_m, c
   particles_.angular_velocity_rad_s()[i] = angular_velocity_rad_s;
   particles_.force_n()[i] = force_n;
   particles_.torque_n_m()[i] = torque_n_m;
+}
+
+Simulation::PredictorState Simulation::predictor_state(std::size_t i) const {
+  PredictorState s;
+  s.eval_velocity_m_s = eval_velocity_m_s_[i];
+  s.eval_angular_velocity_rad_s = eval_angular_velocity_rad_s_[i];
+  if (damping_rates_needed_) {
+    s.damping_rate_per_s = damping_rate_per_s_[i];
+    s.spin_damping_rate_per_s = spin_damping_rate_per_s_[i];
+  }
+  return s;
+}
+
+void Simulation::overwrite_predictor_state(std::size_t i, const PredictorState& s) {
+  eval_velocity_m_s_[i] = s.eval_velocity_m_s;
+  eval_angular_velocity_rad_s_[i] = s.eval_angular_velocity_rad_s;
+  if (damping_rates_needed_) {
+    damping_rate_per_s_[i] = s.damping_rate_per_s;
+    spin_damping_rate_per_s_[i] = s.spin_damping_rate_per_s;
+  }
 }
 
 Diagnostics Simulation::diagnostics() const {

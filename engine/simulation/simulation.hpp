@@ -194,8 +194,9 @@ class Simulation {
   // contacts with these, keeping the fixed particles, walls and clock; the lists are built at the
   // new positions. A rank's new owned and ghost particles after an exchange (engine/distributed).
   // Throws InvalidInput on bad arrays, or when the simulation holds rigid bodies.
-  void replace_moving_particles(const ParticleArrays& moving, const std::vector<ContactState>& pair_contacts,
-                                const std::vector<ContactState>& wall_contacts);
+  // The implicit predictor's state (eval and dashpot-rate arrays of `moving`, when they hold one
+  // entry per particle of its moving block) carries over; without them it starts afresh.
+  void replace_moving_particles(const SimulationSnapshot& moving);
   // The moving particles, their contacts, the clock and the walls of `s`, whose particles are a
   // moving block only (moving_count == size), keeping this simulation's fixed particles: a copy
   // kept up to date with a simulation stepped elsewhere (rank 0's view of a run over MPI ranks).
@@ -204,6 +205,15 @@ class Simulation {
   // updated from the rank that owns it (engine/distributed). Lists and histories stay as they are.
   void overwrite_moving_state(std::size_t i, const Vec3& position_m, const Vec3& velocity_m_s,
                               const Vec3& angular_velocity_rad_s, const Vec3& force_n, const Vec3& torque_n_m);
+  // What the next step's prediction starts from besides the state (simulation.hpp, the implicit
+  // predictor): the velocities the last forces saw and the particle's own dashpot rates (zero
+  // unless the scheme is synchronized_implicit_damping). A ghost takes its owner's.
+  struct PredictorState {
+    Vec3 eval_velocity_m_s = Vec3::Zero(), eval_angular_velocity_rad_s = Vec3::Zero();
+    double damping_rate_per_s = 0.0, spin_damping_rate_per_s = 0.0;
+  };
+  PredictorState predictor_state(std::size_t i) const;
+  void overwrite_predictor_state(std::size_t i, const PredictorState& state);
 
   Diagnostics diagnostics() const;
   // flags[i] = 1 for each moving particle i touching a particle or wall (size: moving_count()).

@@ -18,12 +18,6 @@ FieldErrors ranks_refusal(const JobSpec& spec) {
       errors.push_back({"/flume/meshes/" + std::to_string(k) + "/role",
                         "the loads on a " + role + " (summed every step) cannot yet run over several ranks"});
   }
-  // The implicit-damping predictor starts each step from the last one's v* and dashpot rates,
-  // which a grain migrating to another rank does not carry.
-  if (spec.run.integrator == "synchronized_implicit_damping")
-    errors.push_back({"/run/integrator",
-                      "\"synchronized_implicit_damping\" cannot yet run over several ranks: run the job without "
-                      "--ranks, or choose another integrator"});
   return errors;
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include <filesystem>
@@ -74,12 +75,17 @@ void expect_same_contacts(const std::vector<ContactState>& a, const std::vector<
   }
 }
 
-TEST(DistributedSimulation, GivesTheOneProcessStateBitForBit) {
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+void expect_the_one_process_state(Integrator integrator) {
   omp_set_num_threads(1);
   const Communicator world;
   constexpr std::size_t kSteps = 10000;
   ParticleStore store;
   Scene scene = channel(store);
+  scene.settings.integrator = integrator;
   Simulation one(scene.settings, scene.materials, scene.interactions, std::move(store), scene.walls);
   const SimulationSnapshot start = one.snapshot();
   DistributedSimulation many(world, scene.settings, scene.materials, scene.interactions, start, scene.walls);
@@ -114,6 +120,17 @@ TEST(DistributedSimulation, GivesTheOneProcessStateBitForBit) {
   EXPECT_EQ(g.mass_kg, e.mass_kg);
   expect_same_contacts(gathered.pair_contacts, expected.pair_contacts, "pair contact");
   expect_same_contacts(gathered.wall_contacts, expected.wall_contacts, "wall contact");
+  // What the next step predicts from: the velocities the last forces saw and the dashpot rates.
+  EXPECT_TRUE(same_bits(gathered.eval_velocity_m_s, expected.eval_velocity_m_s));
+  EXPECT_TRUE(same_bits(gathered.eval_angular_velocity_rad_s, expected.eval_angular_velocity_rad_s));
+  EXPECT_TRUE(same_bits(gathered.damping_rate_per_s, expected.damping_rate_per_s));
+  EXPECT_TRUE(same_bits(gathered.spin_damping_rate_per_s, expected.spin_damping_rate_per_s));
+  if (integrator == Integrator::synchronized_implicit_damping) {
+    double largest_rate_per_s = 0.0;
+    for (std::size_t i = 0; i < e.moving_count; ++i)
+      largest_rate_per_s = std::max(largest_rate_per_s, expected.damping_rate_per_s[i]);
+    EXPECT_GT(largest_rate_per_s, 0.0) << "the dashpot rates should be in use";
+  }
   // The grains did travel: the mean x moved by more than a brick of four.
   double x0 = 0.0, x1 = 0.0;
   for (std::size_t i = 0; i < e.moving_count; ++i) {
@@ -121,6 +138,16 @@ TEST(DistributedSimulation, GivesTheOneProcessStateBitForBit) {
     x1 += e.position_m[i].x();
   }
   EXPECT_GT((x1 - x0) / static_cast<double>(e.moving_count), 0.02);
+}
+
+TEST(DistributedSimulation, GivesTheOneProcessStateBitForBit) {
+  expect_the_one_process_state(Integrator::synchronized_verlet);
+}
+
+// The implicit-damping predictor starts each step from the last one's eval velocities and dashpot
+// rates: they travel with a migrating grain and reach its ghosts with the rest of its state.
+TEST(DistributedSimulation, GivesTheOneProcessStateBitForBitWithTheImplicitDampingPredictor) {
+  expect_the_one_process_state(Integrator::synchronized_implicit_damping);
 }
 
 // Grains removed by their one-process indices (lost grains) leave every rank; the run goes on as
@@ -157,6 +184,7 @@ TEST(DistributedSimulation, TheGatheredStateContinuesInOneProcess) {
   const Communicator world;
   ParticleStore store;
   Scene scene = channel(store);
+  scene.settings.integrator = Integrator::synchronized_implicit_damping;  // its predictor state is gathered too
   Simulation one(scene.settings, scene.materials, scene.interactions, std::move(store), scene.walls);
   DistributedSimulation many(world, scene.settings, scene.materials, scene.interactions, one.snapshot(), scene.walls);
   many.run_steps(1500);
@@ -254,12 +282,24 @@ TEST(DistributedFlumeJob, RefusesClumpsAndLoadsAtTheirPointers) {
   EXPECT_EQ(errors[0].pointer, "/species/1/shape");
   const Communicator world;
   EXPECT_THROW(run_flume_job_on_ranks(world, spec, {}), InvalidInput);
-  // The implicit-damping predictor's state does not travel with a migrating grain.
-  JobSpec implicit = quick_spec("phi_33.json");
-  implicit.run.integrator = "synchronized_implicit_damping";
-  const FieldErrors refused = ranks_refusal(implicit);
-  ASSERT_EQ(refused.size(), 1u);
-  EXPECT_EQ(refused[0].pointer, "/run/integrator");
+}
+
+// The implicit-damping predictor at 0.3 of the Rayleigh time over ranks: the one-rank result.
+TEST(DistributedFlumeJob, GivesTheOneRankResultWithTheImplicitDampingPredictor) {
+  omp_set_num_threads(1);
+  const Communicator world;
+  JobSpec spec = quick_spec("phi_33.json");
+  spec.run.integrator = "synchronized_implicit_damping";
+  spec.run.rayleigh_fraction = 0.3;
+  spec.run.end_time_s = 0.6;
+  EXPECT_TRUE(ranks_refusal(spec).empty());
+  const std::optional<ResultDocument> many = run_flume_job_on_ranks(world, spec, {});
+  if (world.rank() != 0) return;
+  const Communicator self(MPI_COMM_SELF);
+  const std::optional<ResultDocument> one = run_flume_job_on_ranks(self, spec, {});
+  ASSERT_TRUE(one && many);
+  EXPECT_GT(many->stats.steps, 1000u);
+  EXPECT_EQ(physics_of(*many).dump(), physics_of(*one).dump());
 }
 
 }  // namespace
