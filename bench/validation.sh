@@ -59,6 +59,18 @@ PY
     spec="$root/examples/paper/phi_$c.json"
     [[ $model == preset ]] && spec="$root/examples/paper-liggghts/phi_$c.json"
     out="$runs/$model/phi_$c"
+    if [[ $model == default ]]; then
+      # A flow from a state runs at the state's step (settled_state.cpp checks it): the common
+      # tank was settled at the preset's 0.2 T_R, so the default model flows from it at that step;
+      # its own automatic step (0.3 T_R) is in the end-to-end runs of docs/validation.md.
+      python3 - "$spec" "$state" "$out.spec.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["run"]["time_step_s"] = json.load(open(sys.argv[2]))["time_step_s"]
+json.dump(d, open(sys.argv[3], "w"), indent=1)
+PY
+      spec="$out.spec.json"
+    fi
     [[ -f "$out.result.json" ]] || "$sim" run "$spec" --state-in "$state" --out "$out.result.json" \
       --final-state-out "$out.final.json" --threads "$threads" --no-tank-cache
   done

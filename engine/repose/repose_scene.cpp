@@ -40,7 +40,7 @@ void materials_and_pairs(const JobSpec& spec, std::vector<Material>& materials,
 SimulationSettings settings_from(const JobSpec& spec, std::size_t parallel_min_items) {
   SimulationSettings settings;
   settings.time_step_s = spec.run.time_step_s;
-  settings.rayleigh_fraction = spec.run.rayleigh_fraction;
+  settings.rayleigh_fraction = effective_rayleigh_fraction(spec.run);
   settings.rolling_model = rolling_model_from(spec.contact.rolling_model);
   settings.damping_model = damping_model_from(spec.contact.damping);
   settings.tangential_coulomb = coulomb_test_from(spec.contact.tangential_coulomb);

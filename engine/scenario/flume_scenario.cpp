@@ -186,7 +186,7 @@ ScenarioModel scenario_model(const JobSpec& spec, std::size_t parallel_min_items
   }
 
   m.settings.time_step_s = spec.run.time_step_s;
-  m.settings.rayleigh_fraction = spec.run.rayleigh_fraction;
+  m.settings.rayleigh_fraction = effective_rayleigh_fraction(spec.run);
   m.settings.rolling_model = rolling_model_from(spec.contact.rolling_model);
   m.settings.damping_model = damping_model_from(spec.contact.damping);
   m.settings.tangential_coulomb = coulomb_test_from(spec.contact.tangential_coulomb);

@@ -325,7 +325,10 @@ FlumeScenario build_flume_scenario_from_state(const JobSpec& spec, const Settled
   if (differs(state.time_step_s, sim.time_step_s()))
     errors.push_back({"/time_step_s", "the state was written with time step " +
                                           spec_json::format_number(state.time_step_s) + " s; the job spec gives " +
-                                          spec_json::format_number(sim.time_step_s()) + " s"});
+                                          spec_json::format_number(sim.time_step_s()) +
+                                          " s (run.integrator and run.rayleigh_fraction set the automatic step; "
+                                          "run.time_step_s = " +
+                                          spec_json::format_number(state.time_step_s) + " flows from this state)"});
   if (differs(state.skin_m, sim.skin_m()))
     errors.push_back({"/skin_m", "the state was written with skin " + spec_json::format_number(state.skin_m) +
                                      " m; the job spec gives " + spec_json::format_number(sim.skin_m()) + " m"});

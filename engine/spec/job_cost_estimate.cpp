@@ -128,7 +128,7 @@ JobCostEstimate estimate_job_cost(const JobSpec& spec, const JobCostModel& model
   e.moving_grains = g.grains;
   e.fixed_spheres = fixed_base_spheres(spec.flume);
   const bool explicit_step = spec.run.time_step_s > 0.0;
-  e.time_step_s = explicit_step ? spec.run.time_step_s : spec.run.rayleigh_fraction * g.min_rayleigh_s;
+  e.time_step_s = explicit_step ? spec.run.time_step_s : effective_rayleigh_fraction(spec.run) * g.min_rayleigh_s;
   const double duration_s = spec.run.settle_max_time_s + spec.run.end_time_s;
   e.steps = std::isfinite(e.time_step_s) && e.time_step_s > 0.0 ? std::ceil(duration_s / e.time_step_s) : 0.0;
   e.particle_steps = e.moving_grains * e.steps;

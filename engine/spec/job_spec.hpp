@@ -189,8 +189,10 @@ struct AtRestSpec {
 
 struct RunSpec {
   double end_time_s = 10.0;
-  double time_step_s = 0.0;                             // 0: automatic (rayleigh_fraction x smallest Rayleigh time)
-  double rayleigh_fraction = kDefaultRayleighFraction;  // the automatic step's fraction of T_R, (0, 0.5]
+  double time_step_s = 0.0;  // 0: automatic (effective_rayleigh_fraction x smallest Rayleigh time)
+  // The automatic step's fraction of T_R, (0, 0.5]; 0 (the default): the integrator's own,
+  // effective_rayleigh_fraction below.
+  double rayleigh_fraction = 0.0;
   std::uint64_t seed = 1;
   double output_interval_s = 0.05;
   double settle_max_time_s = 3.0;  // limit of the settling phase in the closed tank
@@ -198,12 +200,23 @@ struct RunSpec {
   // velocities are zeroed when settling ends, so its residual motion never reaches the flow.
   AtRestSpec settle_at_rest{"speed_quantile", 0.01, 0.99, 0.0, 0.1, 0.0};
   AtRestSpec at_rest;  // the end of the flow
-  // "synchronized_verlet" (default) | "velocity_verlet" (LIGGGHTS fix nve/sphere) |
-  // "synchronized_implicit_damping" (its dashpots stable for about twice the step); simulation.hpp
-  std::string integrator = "synchronized_verlet";
+  // "synchronized_implicit_damping" (default: the synchronised scheme with its dashpots stable for
+  // about twice the step) | "synchronized_verlet" | "velocity_verlet" (LIGGGHTS fix nve/sphere);
+  // simulation.hpp
+  std::string integrator = "synchronized_implicit_damping";
 
   bool operator==(const RunSpec&) const = default;
 };
+
+// The automatic step's fraction of the smallest Rayleigh time: run.rayleigh_fraction when given,
+// else the integrator's own: 0.3 for the implicit-damping predictor, 0.2 for the explicit schemes,
+// whose dashpots are stable only up to about there with strong damping (docs/physics.md, "How far
+// the step can go").
+inline double effective_rayleigh_fraction(const RunSpec& run) {
+  if (run.rayleigh_fraction > 0.0) return run.rayleigh_fraction;
+  return run.integrator == "synchronized_implicit_damping" ? kImplicitDampingRayleighFraction
+                                                           : kDefaultRayleighFraction;
+}
 
 // Gridded hazard fields in map view (observables/hazard_fields.hpp, docs/hazard-outputs.md).
 inline constexpr std::size_t kMaxHazardGridCells = std::size_t{1} << 22;  // 2048 x 2048

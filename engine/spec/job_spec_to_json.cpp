@@ -85,9 +85,9 @@ json run_json(const RunSpec& r) {
             {"settle_at_rest", at_rest_json(r.settle_at_rest)},
             {"at_rest", at_rest_json(r.at_rest)},
             {"integrator", r.integrator}};
-  // Written only when not the default: the documents (and so the hashes of every cache and run
-  // store) of the specs from before this field stay what they were.
-  if (r.rayleigh_fraction != kDefaultRayleighFraction) j["rayleigh_fraction"] = r.rayleigh_fraction;
+  // Written only when given (0: the integrator's own): the documents (and so the hashes of every
+  // cache and run store) of the specs from before this field stay what they were.
+  if (r.rayleigh_fraction > 0.0) j["rayleigh_fraction"] = r.rayleigh_fraction;
   return j;
 }
 

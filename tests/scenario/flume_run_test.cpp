@@ -29,7 +29,7 @@ TEST(FlumeScenario, ContactOptionsOfTheSpecReachTheSimulation) {
   EXPECT_EQ(defaults.simulation.settings().damping_model, DampingModel::exact_no_pull);
   EXPECT_EQ(defaults.simulation.settings().tangential_coulomb, CoulombTest::spring_and_dashpot);
   EXPECT_EQ(defaults.simulation.settings().history_frame, HistoryFrame::rotate);
-  EXPECT_EQ(defaults.simulation.settings().integrator, Integrator::synchronized_verlet);
+  EXPECT_EQ(defaults.simulation.settings().integrator, Integrator::synchronized_implicit_damping);
   spec.contact.rolling_model = "epsd";
   spec.contact.damping = "liggghts_no_pull";
   spec.contact.tangential_coulomb = "spring_only";
@@ -41,12 +41,14 @@ TEST(FlumeScenario, ContactOptionsOfTheSpecReachTheSimulation) {
   EXPECT_EQ(liggghts.simulation.settings().tangential_coulomb, CoulombTest::spring_only);
   EXPECT_EQ(liggghts.simulation.settings().history_frame, HistoryFrame::liggghts);
   EXPECT_EQ(liggghts.simulation.settings().integrator, Integrator::standard_verlet);
-  // The implicit-damping predictor and its larger automatic step, as fractions of the same T_R.
-  spec.run.integrator = "synchronized_implicit_damping";
+  // The default implicit-damping predictor steps at 0.3 T_R, the explicit schemes at 0.2 of the
+  // same T_R, unless the spec gives the fraction.
+  EXPECT_DOUBLE_EQ(defaults.simulation.time_step_s(), 1.5 * liggghts.simulation.time_step_s());
+  spec.run.integrator = "synchronized_verlet";
   spec.run.rayleigh_fraction = 0.3;
-  const FlumeScenario implicit = build_flume_scenario(spec);
-  EXPECT_EQ(implicit.simulation.settings().integrator, Integrator::synchronized_implicit_damping);
-  EXPECT_DOUBLE_EQ(implicit.simulation.time_step_s(), 1.5 * defaults.simulation.time_step_s());
+  const FlumeScenario synchronised = build_flume_scenario(spec);
+  EXPECT_EQ(synchronised.simulation.settings().integrator, Integrator::synchronized_verlet);
+  EXPECT_DOUBLE_EQ(synchronised.simulation.time_step_s(), defaults.simulation.time_step_s());
 }
 
 TEST(FlumeRun, MassIsConservedAndCurvesAreWellFormed) {

@@ -136,7 +136,7 @@ TEST(SettledState, FlowFromTheStateIsReproducibleAndMatchesTheUninterruptedRun) 
   const JobRun short_one = run_job(short_flow, state, 1);
   const JobRun short_two = run_job(short_flow, state, 2);
   EXPECT_EQ(without_timing(to_json(short_one.doc)).dump(), without_timing(to_json(short_two.doc)).dump());
-  EXPECT_GT(short_one.doc.stats.steps, 1000u);
+  EXPECT_GT(short_one.doc.stats.steps, 600u);
   EXPECT_EQ(one.doc.stats.settle_time_s, 0.0);
 
   // The same grains flow: every grain is accounted for, and the deposit is the uninterrupted

@@ -84,11 +84,12 @@ TEST_F(Admission, AcceptedJobsShowTheirEstimate) {
 TEST(AdmissionPerKey, AKeysQueuedAndRunningJobsShareOneLimit) {
   TempDir dir;
   std::ofstream(dir.path() / "keys") << sha256_hex("a") << " submit lab-a\n" << sha256_hex("b") << " submit lab-b\n";
-  // Each 30 s tiny job is estimated at about 0.007 CPU-hours: one fits in 0.01, two do not.
+  // Each 30 s tiny job is estimated at about 0.0047 CPU-hours (the default step, 0.3 T_R): one
+  // fits in 0.007, two do not.
   ServerProcess server{{dir.path() / "key.db",
                         1,
                         {"--sim", sleeping_sim(dir), "--api-keys", (dir.path() / "keys").string(),
-                         "--max-key-cpu-hours", "0.01", "--kill-grace-s", "0.1"}}};
+                         "--max-key-cpu-hours", "0.007", "--kill-grace-s", "0.1"}}};
   const int port = server.port();
   const auto spec = tiny_spec("share", {}, 30.0);
   const HttpReply first = post_json(port, "/v1/jobs", spec, {{"X-API-Key", "a"}});

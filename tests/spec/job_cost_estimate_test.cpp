@@ -36,7 +36,8 @@ TEST(JobCostEstimate, QuickExampleMatchesTheClosedForms) {
   const double grains = grains_uniform(1.0, 0.04, 0.06, 2650) + grains_uniform(2.0, 0.015, 0.025, 2650);
   EXPECT_NEAR(e.moving_grains, grains, 1e-9 * grains);
   EXPECT_NEAR(e.fixed_spheres, 0.2 * (0.3 + 0.8 + 0.6 + 2.5) * 2.0 / (std::sqrt(3.0) * 0.012 * 0.012), 1e-6);
-  const double dt = 0.2 * rayleigh_time_s(0.0075, 2650, Material{"", 1e8, 0.25});
+  // The default integrator's automatic step: 0.3 T_R of the smallest grain.
+  const double dt = 0.3 * rayleigh_time_s(0.0075, 2650, Material{"", 1e8, 0.25});
   EXPECT_DOUBLE_EQ(e.time_step_s, dt);
   EXPECT_DOUBLE_EQ(e.steps, std::ceil((1.0 + 4.0) / dt));
   EXPECT_DOUBLE_EQ(e.particle_steps, e.moving_grains * e.steps);
@@ -44,10 +45,16 @@ TEST(JobCostEstimate, QuickExampleMatchesTheClosedForms) {
   EXPECT_DOUBLE_EQ(e.memory_bytes, model.process_base_bytes + model.bytes_per_moving_grain * e.moving_grains +
                                        model.bytes_per_fixed_sphere * e.fixed_spheres);
   EXPECT_DOUBLE_EQ(e.cpu_s, e.particle_steps / model.particle_steps_per_cpu_s);
-  // docs/performance.md: this case ran 94 975 steps in 4 s of flow. The engine's step comes from
-  // the smallest grain drawn, a little above diameter_min_m: the estimate is an upper bound.
-  EXPECT_GE(4.0 / dt, 94975);
-  EXPECT_LT(4.0 / dt, 94975 * 1.01);
+  // docs/performance.md: this case ran 94 975 steps in 4 s of flow at 0.2 T_R (the default then),
+  // so two thirds of that at 0.3 T_R. The engine's step comes from the smallest grain drawn, a
+  // little above diameter_min_m: the estimate is an upper bound.
+  EXPECT_GE(4.0 / dt, 94975 / 1.5);
+  EXPECT_LT(4.0 / dt, 94975 / 1.5 * 1.01);
+  // The explicit schemes keep 0.2 T_R.
+  JobSpec synchronised = spec;
+  synchronised.run.integrator = "synchronized_verlet";
+  EXPECT_DOUBLE_EQ(estimate_job_cost(synchronised).time_step_s,
+                   0.2 * rayleigh_time_s(0.0075, 2650, Material{"", 1e8, 0.25}));
 }
 
 TEST(JobCostEstimate, GrainCountsAgreeWithTheGenerator) {

@@ -148,16 +148,16 @@ TEST(JobSchema, DefaultsAreThoseOfTheStructs) {
                                                   "/flume/walls",
                                                   "/species/*/shape/clump",
                                                   "/species/*/shape/spheres"};
-  // Fields to_json writes only when they differ from their default (older specs keep their
-  // canonical form, and so the hashes of every cache): their default is the parsed struct's.
-  const std::map<std::string, double> omitted_at_default = {
-      {"/run/rayleigh_fraction", minimal.spec->run.rayleigh_fraction}};
+  // Fields to_json writes only when given (older specs keep their canonical form, and so the
+  // hashes of every cache); omitted, a rule picks the value (rayleigh_fraction: the integrator's
+  // own), so the schema names no fixed default.
+  const std::set<std::string> omitted_when_automatic = {"/run/rayleigh_fraction"};
   int compared = 0;
   for (const auto& f : schema_fields()) {
     if (f.is_item || f.pattern.empty()) continue;
-    if (const auto omitted = omitted_at_default.find(f.pattern); omitted != omitted_at_default.end()) {
+    if (omitted_when_automatic.count(f.pattern)) {
       EXPECT_FALSE(doc.contains(json::json_pointer(f.pointer))) << f.pattern;
-      EXPECT_EQ(f.node.value("default", -1.0), omitted->second) << f.pattern;
+      EXPECT_FALSE(f.node.contains("default")) << f.pattern;
       ++compared;
       continue;
     }

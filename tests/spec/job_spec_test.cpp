@@ -366,7 +366,28 @@ TEST(ModelPreset, ScreeLeavesTheDefaults) {
   ASSERT_TRUE(r.spec);
   EXPECT_EQ(r.spec->contact.preset, "scree");
   EXPECT_EQ(r.spec->contact.damping, "exact_no_pull");
-  EXPECT_EQ(r.spec->run.integrator, "synchronized_verlet");
+  EXPECT_EQ(r.spec->run.integrator, "synchronized_implicit_damping");
+  EXPECT_EQ(effective_rayleigh_fraction(r.spec->run), 0.3);
+}
+
+// The automatic step's fraction follows the integrator unless the spec gives one; the preset's
+// standard velocity Verlet keeps LIGGGHTS's 0.2.
+TEST(RunSpec, TheAutomaticStepIsTheIntegratorsOwnFractionUnlessGiven) {
+  RunSpec run;
+  EXPECT_EQ(run.rayleigh_fraction, 0.0);
+  EXPECT_EQ(effective_rayleigh_fraction(run), kImplicitDampingRayleighFraction);
+  for (const char* scheme : {"synchronized_verlet", "velocity_verlet"}) {
+    run.integrator = scheme;
+    EXPECT_EQ(effective_rayleigh_fraction(run), kDefaultRayleighFraction) << scheme;
+  }
+  run.rayleigh_fraction = 0.15;
+  EXPECT_EQ(effective_rayleigh_fraction(run), 0.15);
+  nlohmann::json doc = test::minimal_doc();
+  doc["contact"] = {{"preset", "liggghts-3.8"}};
+  const ParseResult preset = parse_job_spec(doc);
+  ASSERT_TRUE(preset.spec) << format_field_errors(preset.errors);
+  EXPECT_EQ(effective_rayleigh_fraction(preset.spec->run), 0.2);
+  EXPECT_FALSE(to_json(*preset.spec)["run"].contains("rayleigh_fraction"));
 }
 
 TEST(ModelPreset, AnExplicitChoiceThatContradictsItIsAnErrorAtItsPointer) {

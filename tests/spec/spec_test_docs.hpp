@@ -75,7 +75,7 @@ inline JobSpec full_spec() {
   spec.run.at_rest = {"max_speed", 0.02, 0.95, 0.2, 0.3, 1.0};
   spec.run.settle_at_rest = {"speed_quantile", 0.005, 0.9, 0.0, 0.15, 0.1};
   spec.run.integrator = "velocity_verlet";
-  spec.run.rayleigh_fraction = 0.3;  // written by to_json only when not the default
+  spec.run.rayleigh_fraction = 0.3;  // written by to_json only when given
   spec.observables = {
       0.1,
       0.25,

@@ -26,7 +26,7 @@ double rolling_time_s(double c, double theta0, double theta1) {
   return t;
 }
 
-double simulated_time_to_angle(Integrator integrator, double ratio, double theta1) {
+double simulated_time_to_angle(Integrator integrator, double rayleigh_fraction, double ratio, double theta1) {
   const double r = 0.002, R = ratio * r, theta0 = 0.05;
   const double c = R + r;
   ParticleStore store;
@@ -37,6 +37,7 @@ double simulated_time_to_angle(Integrator integrator, double ratio, double theta
   store.add(test::sphere(Vec3(c * std::sin(theta0), 0, c * std::cos(theta0)) * (1.0 - 2e-5), r, 2650));
   SimulationSettings s;
   s.integrator = integrator;
+  s.rayleigh_fraction = rayleigh_fraction;
   Simulation sim(s, {Material{"rock", 1e9, 0.25}}, test::uniform_interactions(1, {0.5, 0.0, 0.5}), std::move(store),
                  {});
   while (sim.time_s() < 2.0) {
@@ -52,7 +53,20 @@ TEST(SizeRatio, SmallGrainRollsOverLargeSphereAsRigidBodyTheory) {
   for (double ratio : {1.0, 3.0, 6.0}) {
     const double R = ratio * 0.002, c = R + 0.002;
     const double expected = rolling_time_s(c, 0.05, theta1);
-    const double got = simulated_time_to_angle(Integrator::synchronized_verlet, ratio, theta1);
+    const double got = simulated_time_to_angle(Integrator::synchronized_verlet, 0.2, ratio, theta1);
+    EXPECT_NEAR(got / expected, 1.0, 0.02) << "size ratio " << ratio;
+  }
+}
+
+// The same with the job spec's default scheme and step: the implicit-damping predictor at 0.3 of
+// the Rayleigh time keeps the synchronised scheme's rolling (its v* equals the synchronised one's
+// to O(dt^2)).
+TEST(SizeRatio, SmallGrainRollsOverLargeSphereWithTheImplicitDampingPredictor) {
+  const double theta1 = 0.5;
+  for (double ratio : {1.0, 3.0, 6.0}) {
+    const double R = ratio * 0.002, c = R + 0.002;
+    const double expected = rolling_time_s(c, 0.05, theta1);
+    const double got = simulated_time_to_angle(Integrator::synchronized_implicit_damping, 0.3, ratio, theta1);
     EXPECT_NEAR(got / expected, 1.0, 0.02) << "size ratio " << ratio;
   }
 }
